@@ -1,0 +1,23 @@
+/*
+ * erdamp: the mixed-mode parallel-plate ER damper.
+ * Not written yet: it handles the common options and says so.
+ */
+#include <stdio.h>
+
+#include "erk.h"
+#include "util.h"
+
+static const struct erk_spec spec = {
+	"erdamp", "usage: erdamp [options] < records",
+	"erdamp: the mixed-mode parallel-plate ER damper (not implemented yet).", NULL, NULL, 0, NULL, NULL, NULL
+};
+
+int
+main(int argc, char **argv)
+{
+	struct erk e;
+
+	erk_init(&e, &spec, argc, argv);
+	warnx("not implemented yet");
+	return 1;
+}

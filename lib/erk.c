@@ -1,0 +1,847 @@
+/*
+ * The shared front end of the erkit programs: options, parameters, the
+ * record loop, errors.  See erk.h for the shape of a program.
+ */
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "erk.h"
+#include "num.h"
+#include "util.h"
+
+enum {
+	OPT_VERSION = 256, OPT_CSV, OPT_TSV, OPT_OCSV, OPT_OTSV, OPT_NAMES,
+	OPT_MAP, OPT_UNIT, OPT_REPLACE,
+	OPT_PARAM = 2048	/* + index of the parameter */
+};
+
+static const struct option common_opts[] = {
+	{ "help", no_argument, NULL, 'h' },
+	{ "version", no_argument, NULL, OPT_VERSION },
+	{ "csv", no_argument, NULL, OPT_CSV },
+	{ "tsv", no_argument, NULL, OPT_TSV },
+	{ "delimiter", required_argument, NULL, 'd' },
+	{ "ocsv", no_argument, NULL, OPT_OCSV },
+	{ "otsv", no_argument, NULL, OPT_OTSV },
+	{ "names", required_argument, NULL, OPT_NAMES },
+	{ "map", required_argument, NULL, OPT_MAP },
+	{ "unit", required_argument, NULL, OPT_UNIT },
+	{ "precision", required_argument, NULL, 'p' },
+	{ "keep-going", no_argument, NULL, 'k' },
+	{ "replace", no_argument, NULL, OPT_REPLACE },
+};
+#define NCOMMON (sizeof(common_opts) / sizeof(common_opts[0]))
+
+static const char common_help[] =
+"Common options (erkit(7)):\n"
+"  --csv, --tsv          input format (default: detected from the header)\n"
+"  -d, --delimiter C     CSV with delimiter C, e.g. ';'\n"
+"  --ocsv, --otsv        output format (default: the input's)\n"
+"  --names LIST          the input has no header line; its columns are LIST\n"
+"  --map NAME=COL,...    read quantity NAME from input column COL\n"
+"  --unit NAME=UNIT,...  input unit of a quantity: mm, mm/s, kN, kPa, mPa.s,\n"
+"                        l/min, ms, ... (applies to its column and option)\n"
+"  -p, --precision N     round results to N significant digits (default:\n"
+"                        the shortest decimal that reads back exactly)\n"
+"  -k, --keep-going      write bad records with empty results and a status\n"
+"                        column, count them, exit 1 at the end\n"
+"  --replace             overwrite result columns already in the input\n"
+"  -h, --help            show this help;  --version  show the version\n";
+
+static struct erk *current;	/* for the exit paths' flush */
+
+static void	help(const struct erk_spec *);
+static void	flush_current(void);
+static void	write_failed(int);
+static void	apply_lists(struct erk *);
+static struct erk_param *find_param(const struct erk_spec *, const char *,
+		    size_t);
+static char	**split_names(const char *, size_t *);
+static int	read_header(struct erk *);
+static void	resolve(struct erk *);
+static void	write_header(struct erk *);
+static void	write_record(struct erk *, int);
+static void	bad_record(struct erk *, const char *);
+static int	same_format(const struct erk *);
+static void	bad_option(const struct option *, const char *)
+		    __attribute__((noreturn));
+static void	check_value(const struct erk_param *);
+static int	close_stdout(void);
+
+void
+erk_usage(const char *fmt, ...)
+{
+	va_list ap;
+	void (*hook)(void) = die_hook;
+
+	die_hook = NULL;
+	if (hook)	/* what was already made goes out first */
+		hook();
+	fflush(stdout);
+	fprintf(stderr, "%s: ", progname);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fprintf(stderr, "\nTry '%s --help' for more information.\n", progname);
+	exit(2);
+}
+
+double
+erk_parse_option_number(const char *opt, const char *arg)
+{
+	char q[96];
+	double x;
+
+	switch (num_parse(arg, strlen(arg), &x)) {
+	case NUM_OK:
+		return x;
+	case NUM_EMPTY:
+		erk_usage("%s: missing value", opt);
+	case NUM_RANGE:
+		erk_quote(q, sizeof(q), arg, strlen(arg));
+		erk_usage("%s: out of range: %s", opt, q);
+	default:
+		erk_quote(q, sizeof(q), arg, strlen(arg));
+		erk_usage("%s: not a number: %s", opt, q);
+	}
+}
+
+void
+erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
+{
+	struct option *lo;
+	size_t nprog = 0, i, n;
+	char *so, *end;
+	long v;
+	int c;
+
+	memset(e, 0, sizeof(*e));
+	e->spec = spec;
+	progname = spec->name;
+	/* a closed pipe downstream ends us quietly, whatever we inherited */
+	signal(SIGPIPE, SIG_DFL);
+
+	while (spec->longopts && spec->longopts[nprog].name)
+		nprog++;
+	n = NCOMMON + spec->npar + nprog + 1;
+	lo = xmalloc(n * sizeof(*lo));
+	memcpy(lo, common_opts, sizeof(common_opts));
+	for (i = 0; i < spec->npar; i++) {
+		struct erk_param *p = &spec->par[i];
+
+		p->col = -1;
+		p->scale = 1;
+		p->value = p->def;
+		p->colname = p->name;
+		lo[NCOMMON + i].name = p->name;
+		lo[NCOMMON + i].has_arg = required_argument;
+		lo[NCOMMON + i].flag = NULL;
+		lo[NCOMMON + i].val = OPT_PARAM + (int)i;
+		if (p->flags & PAR_NOOPTION)	/* unreachable by name */
+			lo[NCOMMON + i].name = "\001";
+	}
+	for (i = 0; i < nprog; i++)
+		lo[NCOMMON + spec->npar + i] = spec->longopts[i];
+	memset(&lo[n - 1], 0, sizeof(lo[0]));
+	so = xmalloc(16 + (spec->shortopts ? strlen(spec->shortopts) : 0));
+	strcpy(so, "hd:p:k");
+	if (spec->shortopts)
+		strcat(so, spec->shortopts);
+
+	opterr = 0;	/* our messages name the option and say what to try */
+	while ((c = getopt_long(argc, argv, so, lo, NULL)) != -1) {
+		switch (c) {
+		case 'h':
+			help(spec);
+			exit(close_stdout());
+		case OPT_VERSION:
+			printf("%s (erkit) %s\n", spec->name, ERKIT_VERSION);
+			exit(close_stdout());
+		case OPT_CSV:
+			e->ifmt = REC_CSV;
+			break;
+		case OPT_TSV:
+			e->ifmt = REC_TSV;
+			break;
+		case 'd':
+			if (strcmp(optarg, "\\t") == 0 ||
+			    strcmp(optarg, "tab") == 0)
+				optarg = "\t";
+			if (strlen(optarg) != 1 || *optarg == '"' ||
+			    *optarg == '\n' || *optarg == '\r')
+				erk_usage("-d: the delimiter must be one "
+				    "character other than a quote or a line "
+				    "end: '%s'", optarg);
+			e->ifmt = REC_CSV;
+			e->delim = *optarg;
+			break;
+		case OPT_OCSV:
+			e->ofmt = REC_CSV;
+			break;
+		case OPT_OTSV:
+			e->ofmt = REC_TSV;
+			break;
+		case OPT_NAMES:
+			e->names = split_names(optarg, &e->nnames);
+			e->have_names = 1;
+			break;
+		case OPT_MAP:
+		case OPT_UNIT: {
+			char **list = c == OPT_MAP ? &e->maps : &e->units;
+			size_t old = *list ? strlen(*list) : 0;
+
+			*list = xrealloc(*list, old + strlen(optarg) + 2);
+			if (old)
+				(*list)[old++] = ',';
+			strcpy(*list + old, optarg);
+			break;
+		}
+		case 'p':
+			errno = 0;
+			v = strtol(optarg, &end, 10);
+			if (*optarg == '\0' || *end != '\0' || v < 1 ||
+			    v > 17)
+				erk_usage("-p: precision must be 1 to 17 "
+				    "significant digits: '%s'", optarg);
+			e->prec = (int)v;
+			break;
+		case 'k':
+			e->keep_going = 1;
+			break;
+		case OPT_REPLACE:
+			e->replace = 1;
+			break;
+		case '?':
+			bad_option(lo, argv[optind - 1]);
+		default:
+			if (c >= OPT_PARAM && c < OPT_PARAM + (int)spec->npar) {
+				struct erk_param *p = &spec->par[c - OPT_PARAM];
+				char oname[64];
+
+				snprintf(oname, sizeof(oname), "--%s", p->name);
+				p->value = erk_parse_option_number(oname,
+				    optarg);
+				p->optset = 1;
+				p->arg = optarg;
+			} else if (spec->opt == NULL || spec->opt(c, optarg))
+				erk_usage("unknown option");
+		}
+	}
+	e->argi = optind;
+	free(lo);
+	free(so);
+	apply_lists(e);
+}
+
+/* --unit and --map: NAME=VALUE lists naming the program's quantities. */
+static void
+apply_lists(struct erk *e)
+{
+	char *list, *item, *eq, *save = NULL, buf[512];
+	struct erk_param *p;
+	double scale;
+	int k, r;
+	size_t i;
+
+	for (k = 0; k < 2; k++) {
+		list = k == 0 ? e->maps : e->units;
+		if (list == NULL)
+			continue;
+		for (item = strtok_r(list, ",", &save); item;
+		    item = strtok_r(NULL, ",", &save)) {
+			eq = strchr(item, '=');
+			if (eq == NULL || eq == item || eq[1] == '\0')
+				erk_usage("%s: expected NAME=%s, got '%s'",
+				    k ? "--unit" : "--map", k ? "UNIT" : "COLUMN",
+				    item);
+			p = find_param(e->spec, item, (size_t)(eq - item));
+			if (p == NULL) {
+				int n = 0;
+
+				buf[0] = '\0';
+				for (i = 0; i < e->spec->npar && n < 400; i++)
+					n += snprintf(buf + n, sizeof(buf) -
+					    (size_t)n, "%s%s", i ? ", " : "",
+					    e->spec->par[i].name);
+				erk_usage("%s: %s has no quantity '%.*s' (it "
+				    "has %s)", k ? "--unit" : "--map",
+				    e->spec->name, (int)(eq - item), item, buf);
+			}
+			if (k == 0) {
+				p->colname = eq + 1;
+				continue;
+			}
+			r = unit_scale(p->dim, eq + 1, &scale);
+			if (r < 0)
+				erk_usage("--unit: %s '%s' for %s, which is in "
+				    "%s; known: %s", r == -1 ? "unknown unit" :
+				    "a unit of another kind", eq + 1, p->name,
+				    dim_unit(p->dim),
+				    dim_units(p->dim, buf, sizeof(buf)));
+			p->scale = scale;
+		}
+	}
+	for (i = 0; i < e->spec->npar; i++) {
+		p = &e->spec->par[i];
+		if (p->optset) {
+			p->value *= p->scale;
+			check_value(p);
+		}
+	}
+}
+
+/* stdio output (--help) must reach its destination too */
+static int
+close_stdout(void)
+{
+	if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout) != 0) {
+		fprintf(stderr, "%s: write error: %s\n", progname,
+		    strerror(errno));
+		return 1;
+	}
+	return 0;
+}
+
+/* An option's value obeys the same rules as the column's would. */
+static void
+check_value(const struct erk_param *p)
+{
+	char q[96];
+	double x = p->value;
+
+	erk_quote(q, sizeof(q), p->arg, strlen(p->arg));
+	if (!(p->flags & PAR_NONFINITE) && !isfinite(x))
+		erk_usage("--%s: not a finite number: %s", p->name, q);
+	if ((p->flags & PAR_POSITIVE) && !(x > 0))
+		erk_usage("--%s: must be > 0: %s", p->name, q);
+	if ((p->flags & PAR_NONNEG) && !(x >= 0))
+		erk_usage("--%s: must be >= 0: %s", p->name, q);
+}
+
+/* getopt_long said '?': tell an unknown option from a missing value. */
+static void
+bad_option(const struct option *lo, const char *arg)
+{
+	size_t n;
+
+	if (arg != NULL && strncmp(arg, "--", 2) == 0) {
+		arg += 2;
+		n = strcspn(arg, "=");
+		for (; lo->name; lo++)
+			if (strlen(lo->name) == n &&
+			    strncmp(lo->name, arg, n) == 0)
+				erk_usage("option --%s %s", lo->name,
+				    lo->has_arg ? "needs a value" :
+				    "takes no value");
+		erk_usage("unknown or ambiguous option --%.*s", (int)n, arg);
+	}
+	if (optopt > 0 && optopt < 256 && strchr("dp", optopt))
+		erk_usage("option -%c needs a value", optopt);
+	if (optopt > 0 && optopt < 256)
+		erk_usage("unknown option -%c", optopt);
+	erk_usage("unknown option '%s'", arg ? arg : "");
+}
+
+static struct erk_param *
+find_param(const struct erk_spec *spec, const char *name, size_t n)
+{
+	size_t i;
+
+	for (i = 0; i < spec->npar; i++)
+		if (strlen(spec->par[i].name) == n &&
+		    memcmp(spec->par[i].name, name, n) == 0)
+			return &spec->par[i];
+	return NULL;
+}
+
+static char **
+split_names(const char *s, size_t *n)
+{
+	char **v = NULL;
+	const char *p = s, *c;
+	size_t k = 0;
+
+	for (;;) {
+		c = strchr(p, ',');
+		v = xrealloc(v, (k + 1) * sizeof(*v));
+		v[k] = xmalloc(c ? (size_t)(c - p) + 1 : strlen(p) + 1);
+		memcpy(v[k], p, c ? (size_t)(c - p) : strlen(p) + 1);
+		if (c)
+			v[k][c - p] = '\0';
+		k++;
+		if (!c)
+			break;
+		p = c + 1;
+	}
+	*n = k;
+	return v;
+}
+
+static void
+help(const struct erk_spec *spec)
+{
+	size_t i;
+	char opt[40];
+
+	printf("%s\n", spec->synopsis);
+	if (spec->about)
+		printf("\n%s\n", spec->about);
+	if (spec->options)
+		printf("\nOptions:\n%s", spec->options);
+	if (spec->npar > 0)
+		printf("\nQuantities: each from the column of that name, or "
+		    "from --NAME VALUE\nfor every record (never both); units "
+		    "as shown unless --unit says:\n");
+	for (i = 0; i < spec->npar; i++) {
+		const struct erk_param *p = &spec->par[i];
+
+		if (p->flags & PAR_NOOPTION)
+			snprintf(opt, sizeof(opt), "%s (column)", p->name);
+		else
+			snprintf(opt, sizeof(opt), "--%s X", p->name);
+		printf("  %-20s  %s (%s)\n", opt, p->help, dim_unit(p->dim));
+	}
+	printf("\n%s\nSee %s(1) and erkit(7).\n", common_help, spec->name);
+}
+
+static void
+flush_current(void)
+{
+	if (current)
+		rec_flush(&current->out);
+}
+
+/* A closed pipe is the reader's choice, not an error; anything else is. */
+static void
+write_failed(int err)
+{
+	if (err == EPIPE)
+		_exit(1);
+	fprintf(stderr, "%s: write error: %s\n", progname, strerror(err));
+	_exit(1);
+}
+
+static int
+same_format(const struct erk *e)
+{
+	return e->out.fmt == e->in.fmt &&
+	    (e->in.fmt == REC_TSV || e->out.delim == e->in.delim);
+}
+
+int
+erk_open(struct erk *e, const char *const *outnames, size_t nout)
+{
+	size_t i;
+
+	current = e;
+	die_hook = flush_current;
+	rec_write_failed = write_failed;
+	rec_reader_init(&e->in, STDIN_FILENO, e->ifmt, e->delim);
+	rec_writer_init(&e->out, STDOUT_FILENO, REC_CSV, ',');
+	e->out.prec = e->prec;
+	e->nout = nout + (e->keep_going ? 1 : 0);
+	e->onames = xmalloc((e->nout + 1) * sizeof(*e->onames));
+	for (i = 0; i < nout; i++)
+		e->onames[i] = outnames[i];
+	if (e->keep_going)
+		e->onames[nout] = "status";
+	e->cells = xmalloc((e->nout + 1) * sizeof(*e->cells));
+	e->orepl = xmalloc((e->nout + 1) * sizeof(*e->orepl));
+	for (i = 0; i < e->spec->npar; i++) {
+		struct erk_param *p = &e->spec->par[i];
+
+		if (p->optset && !(p->flags & PAR_USED))
+			erk_usage("--%s is not used in this mode", p->name);
+	}
+	if (!read_header(e))
+		return 0;
+	resolve(e);
+	write_header(e);
+	e->opened = 1;
+	return 1;
+}
+
+/*
+ * Pass comments and blank lines through until the header (or, with
+ * --names, the first record, which stays in the reader for erk_next).
+ * Returns 0 on empty input.
+ */
+static int
+read_header(struct erk *e)
+{
+	int k;
+	size_t i;
+
+	for (;;) {
+		k = rec_read(&e->in);
+		if (k == REC_EOF)
+			return 0;
+		if (k == REC_COMMENT || k == REC_BLANK) {
+			rec_put(&e->out, e->in.raw, e->in.rawlen);
+			rec_eol(&e->out);
+			continue;
+		}
+		break;
+	}
+	e->out.fmt = e->ofmt ? e->ofmt : e->in.fmt;
+	e->out.delim = e->ofmt == REC_CSV ? ',' : e->in.delim;
+	if (e->have_names) {
+		e->held = k;	/* the first record: erk_next takes it */
+		return 1;
+	}
+	if (k == REC_ERROR) {
+		rec_flush(&e->out);
+		die("line %ld: %s", e->in.line, e->in.err);
+	}
+	e->names = xmalloc((e->in.nf + 1) * sizeof(*e->names));
+	e->nnames = e->in.nf;
+	for (i = 0; i < e->in.nf; i++) {
+		e->names[i] = xmalloc(e->in.f[i].vlen + 1);
+		memcpy(e->names[i], e->in.f[i].v, e->in.f[i].vlen);
+		e->names[i][e->in.f[i].vlen] = '\0';
+	}
+	return 1;
+}
+
+/* Find each quantity's column, and where each result goes. */
+static void
+resolve(struct erk *e)
+{
+	char have[1024];
+	size_t i, j, n = 0;
+	int col;
+
+	have[0] = '\0';
+	for (i = 0; i < e->nnames && n < sizeof(have) - 80; i++)
+		n += (size_t)snprintf(have + n, sizeof(have) - n, "%s%s",
+		    i ? ", " : "", e->names[i]);
+	if (i < e->nnames)
+		snprintf(have + n, sizeof(have) - n, ", ...");
+	for (i = 0; i < e->spec->npar; i++) {
+		struct erk_param *p = &e->spec->par[i];
+
+		if (!(p->flags & PAR_USED))
+			continue;
+		col = -1;
+		for (j = 0; j < e->nnames; j++) {
+			if (strcmp(e->names[j], p->colname) != 0)
+				continue;
+			if (col >= 0)
+				die("column %s appears twice in the header "
+				    "(fields %d and %zu)", p->colname, col + 1,
+				    j + 1);
+			col = (int)j;
+		}
+		if (col >= 0 && p->optset)
+			erk_usage("%s is given both as column '%s' and as "
+			    "option --%s", p->name, p->colname, p->name);
+		if (col < 0 && !p->optset && (p->flags & PAR_REQUIRED)) {
+			if (p->flags & PAR_NOOPTION)
+				die("missing column %s; the columns are: %s",
+				    p->colname, have);
+			die("missing column %s (or option --%s); the columns "
+			    "are: %s", p->colname, p->name, have);
+		}
+		p->col = col;
+	}
+	e->irepl = xmalloc((e->nnames + 1) * sizeof(*e->irepl));
+	for (j = 0; j < e->nnames; j++)
+		e->irepl[j] = -1;
+	for (i = 0; i < e->nout; i++) {
+		e->orepl[i] = -1;
+		for (j = 0; j < e->nnames; j++) {
+			if (strcmp(e->names[j], e->onames[i]) != 0)
+				continue;
+			if (!e->replace)
+				die("column %s is already in the input (use "
+				    "--replace to overwrite it)", e->onames[i]);
+			if (e->orepl[i] < 0) {
+				e->orepl[i] = (int)j;
+				e->irepl[j] = (int)i;
+			}
+		}
+	}
+}
+
+static void
+write_header(struct erk *e)
+{
+	size_t i;
+
+	if (e->have_names || !same_format(e)) {
+		for (i = 0; i < e->nnames; i++) {
+			if (i > 0)
+				rec_sep(&e->out);
+			rec_put_field(&e->out, e->names[i],
+			    strlen(e->names[i]));
+		}
+	} else
+		rec_put(&e->out, e->in.raw, e->in.rawlen);
+	for (i = 0; i < e->nout; i++) {
+		if (e->orepl[i] >= 0)
+			continue;
+		if (e->nnames > 0 || i > 0)
+			rec_sep(&e->out);
+		rec_put_field(&e->out, e->onames[i], strlen(e->onames[i]));
+	}
+	rec_eol(&e->out);
+}
+
+int
+erk_next(struct erk *e)
+{
+	char msg[128];
+	size_t i;
+	int k;
+
+	if (!e->opened)
+		return 0;
+	for (;;) {
+		if (e->held) {	/* read while looking for a header */
+			k = e->held;
+			e->held = 0;
+		} else
+			k = rec_read(&e->in);
+		if (k == REC_EOF)
+			return 0;
+		if (k == REC_COMMENT || k == REC_BLANK) {
+			rec_put(&e->out, e->in.raw, e->in.rawlen);
+			rec_eol(&e->out);
+			continue;
+		}
+		e->nrec++;
+		e->failed = 0;
+		for (i = 0; i < e->nout; i++)
+			e->cells[i].kind = CELL_EMPTY;
+		if (k == REC_ERROR) {
+			bad_record(e, e->in.err);
+			continue;
+		}
+		if (e->in.nf != e->nnames) {
+			snprintf(msg, sizeof(msg), "%zu field%s, but %s %zu",
+			    e->in.nf, e->in.nf == 1 ? "" : "s", e->have_names ?
+			    "--names gives" : "the header has", e->nnames);
+			bad_record(e, msg);
+			continue;
+		}
+		return 1;
+	}
+}
+
+/* A record the program never sees: malformed, or of the wrong width. */
+static void
+bad_record(struct erk *e, const char *why)
+{
+	e->failed = 1;
+	snprintf(e->msg, sizeof(e->msg), "%s", why);
+	if (!e->keep_going) {
+		rec_flush(&e->out);
+		die("line %ld: %s", e->in.line, why);
+	}
+	e->nbad++;
+	write_record(e, 1);
+}
+
+int
+erk_have(const struct erk_param *p)
+{
+	return p->col >= 0 || p->optset;
+}
+
+double
+erk_get(struct erk *e, struct erk_param *p)
+{
+	const struct rec_field *f;
+	char q[96];
+	double x;
+	int r;
+
+	if (e->failed)
+		return NAN;
+	if (p->col < 0)
+		return p->value;
+	f = &e->in.f[p->col];
+	r = num_parse(f->v, f->vlen, &x);
+	if (r != NUM_OK) {
+		erk_quote(q, sizeof(q), f->v, f->vlen);
+		if (r == NUM_EMPTY)
+			erk_fail(e, p, "missing value");
+		else
+			erk_fail(e, p, "%s: %s", r == NUM_RANGE ?
+			    "out of range" : "not a number", q);
+		return NAN;
+	}
+	x *= p->scale;
+	if (!(p->flags & PAR_NONFINITE) && !isfinite(x)) {
+		erk_quote(q, sizeof(q), f->v, f->vlen);
+		erk_fail(e, p, "not a finite number: %s", q);
+		return NAN;
+	}
+	if (((p->flags & PAR_POSITIVE) && !(x > 0)) ||
+	    ((p->flags & PAR_NONNEG) && !(x >= 0))) {
+		erk_quote(q, sizeof(q), f->v, f->vlen);
+		erk_fail(e, p, "must be %s: %s",
+		    p->flags & PAR_POSITIVE ? "> 0" : ">= 0", q);
+		return NAN;
+	}
+	return x;
+}
+
+void
+erk_fail(struct erk *e, const struct erk_param *p, const char *fmt, ...)
+{
+	va_list ap;
+	int n = 0;
+
+	if (e->failed)
+		return;	/* the first reason is the one to fix */
+	e->failed = 1;
+	if (p)
+		n = snprintf(e->msg, sizeof(e->msg), "column %s: ",
+		    p->colname);
+	va_start(ap, fmt);
+	vsnprintf(e->msg + n, sizeof(e->msg) - (size_t)n, fmt, ap);
+	va_end(ap);
+}
+
+int
+erk_failed(const struct erk *e)
+{
+	return e->failed;
+}
+
+void
+erk_num(struct erk *e, size_t i, double x)
+{
+	e->cells[i].kind = CELL_NUM;
+	e->cells[i].x = x;
+}
+
+void
+erk_str(struct erk *e, size_t i, const char *s)
+{
+	e->cells[i].kind = CELL_STR;
+	e->cells[i].s = s;
+}
+
+static void
+put_cell(struct erk *e, const struct erk_cell *c)
+{
+	if (c->kind == CELL_NUM)
+		rec_put_num(&e->out, c->x);
+	else if (c->kind == CELL_STR)
+		rec_put_field(&e->out, c->s, strlen(c->s));
+}
+
+/*
+ * The input fields (raw, re-encoded, or replaced), then the results.  A
+ * malformed record (asis) goes out as it came, with empty results.
+ */
+static void
+write_record(struct erk *e, int asis)
+{
+	const struct rec_reader *r = &e->in;
+	size_t i;
+	int same = same_format(e), plain = !asis;
+
+	if (e->failed)
+		for (i = 0; i < e->nout; i++)
+			e->cells[i].kind = CELL_EMPTY;
+	if (e->keep_going)
+		erk_str(e, e->nout - 1, e->failed ? e->msg : "ok");
+	for (i = 0; i < e->nout && plain; i++)
+		plain = e->orepl[i] < 0;
+	if (asis)
+		rec_put(&e->out, r->raw, r->rawlen);
+	else if (plain)
+		rec_write_fields(&e->out, r, same);
+	else {
+		for (i = 0; i < r->nf; i++) {
+			if (i > 0)
+				rec_sep(&e->out);
+			if (e->irepl[i] >= 0)
+				put_cell(e, &e->cells[e->irepl[i]]);
+			else if (same)
+				rec_put(&e->out, r->raw + r->f[i].roff,
+				    r->f[i].rlen);
+			else
+				rec_put_field(&e->out, r->f[i].v,
+				    r->f[i].vlen);
+		}
+	}
+	for (i = 0; i < e->nout; i++) {
+		if (!asis && e->orepl[i] >= 0)
+			continue;
+		rec_sep(&e->out);
+		put_cell(e, &e->cells[i]);
+	}
+	rec_eol(&e->out);
+}
+
+void
+erk_emit(struct erk *e)
+{
+	if (e->failed) {
+		if (!e->keep_going) {
+			rec_flush(&e->out);
+			die("line %ld, %s", e->in.line, e->msg);
+		}
+		e->nbad++;
+	}
+	write_record(e, 0);
+}
+
+int
+erk_close(struct erk *e)
+{
+	size_t i;
+
+	if (rec_flush(&e->out) != 0)
+		return 1;
+	if (e->nbad > 0)
+		warnx("%ld bad record%s of %ld", e->nbad,
+		    e->nbad == 1 ? "" : "s", e->nrec);
+	rec_reader_free(&e->in);
+	rec_writer_free(&e->out);
+	for (i = 0; i < e->nnames; i++)
+		free(e->names[i]);
+	free(e->names);
+	free(e->onames);
+	free(e->cells);
+	free(e->orepl);
+	free(e->irepl);
+	free(e->maps);
+	free(e->units);
+	current = NULL;
+	die_hook = NULL;
+	return e->nbad > 0;
+}
+
+/* A value for a message: quoted, control bytes escaped, long ones cut. */
+void
+erk_quote(char *buf, size_t size, const char *s, size_t n)
+{
+	size_t i, o = 0, lim = size > 12 ? size - 12 : 0;
+	unsigned char c;
+
+	buf[o++] = '"';
+	for (i = 0; i < n && o < lim; i++) {
+		c = (unsigned char)s[i];
+		if (c == '"' || c == '\\') {
+			buf[o++] = '\\';
+			buf[o++] = (char)c;
+		} else if (c < 0x20 || c == 0x7f)
+			o += (size_t)snprintf(buf + o, size - o, "\\x%02x", c);
+		else
+			buf[o++] = (char)c;
+	}
+	if (i < n)
+		o += (size_t)snprintf(buf + o, size - o, "...");
+	snprintf(buf + o, size - o, "\"");
+}

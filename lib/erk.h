@@ -1,0 +1,121 @@
+/*
+ * What every erkit program shares: the common options, parameters that come
+ * from a column or from an option, input units, the record loop with
+ * pass-through of every input byte, appended result columns, and the
+ * error rules of DESIGN.md (line and column named, keep-going, exit codes).
+ *
+ * A program declares its parameters and result columns, then:
+ *
+ *	erk_init(&e, &spec, argc, argv);
+ *	erk_open(&e, outnames, nout);
+ *	while (erk_next(&e)) {
+ *		double h = erk_get(&e, &par[P_H]);
+ *		...
+ *		if (!erk_failed(&e))
+ *			erk_num(&e, O_DPDX, dpdx);
+ *		erk_emit(&e);
+ *	}
+ *	return erk_close(&e);
+ */
+#ifndef ERKIT_ERK_H
+#define ERKIT_ERK_H
+
+#include <getopt.h>
+#include <stddef.h>
+
+#include "rec.h"
+#include "units.h"
+
+/* parameter flags */
+#define PAR_USED	0x01	/* looked up in this run (set by the program) */
+#define PAR_REQUIRED	0x02	/* a column or an option must give it */
+#define PAR_POSITIVE	0x04	/* must be > 0 */
+#define PAR_NONNEG	0x08	/* must be >= 0 */
+#define PAR_NONFINITE	0x10	/* nan and inf are acceptable values */
+#define PAR_NOOPTION	0x20	/* a column only: no --NAME option */
+
+struct erk_param {
+	const char *name;	/* canonical column name; option --NAME */
+	int dim;		/* DIM_*: which --unit applies */
+	int flags;
+	double def;		/* value when neither column nor option */
+	const char *help;	/* one line for --help */
+	/* set by the library */
+	const char *colname;	/* the input column looked up (--map) */
+	int col;		/* its index, or -1 */
+	int optset;		/* given by --NAME */
+	double value;		/* option or default value, canonical units */
+	double scale;		/* input unit to canonical unit */
+	const char *arg;	/* the option's text, for messages */
+};
+
+/* A parameter table entry: PARAM("h", DIM_LENGTH, flags, default, help) */
+#define PARAM(n, d, fl, df, hl) \
+	{ .name = (n), .dim = (d), .flags = (fl), .def = (df), .help = (hl) }
+
+struct erk_spec {
+	const char *name;	/* program name */
+	const char *synopsis;	/* the usage lines, each starting "usage:" or
+				   indented */
+	const char *about;	/* what the program does, one paragraph */
+	const char *options;	/* help text of the program's own options */
+	struct erk_param *par;
+	size_t npar;
+	const struct option *longopts;	/* the program's own; may be NULL */
+	const char *shortopts;		/* the program's own; may be NULL */
+	/* handle one of the program's options; returns -1 on a usage error
+	 * after calling erk_usage() */
+	int (*opt)(int c, const char *arg);
+};
+
+enum { CELL_EMPTY, CELL_NUM, CELL_STR };
+
+struct erk_cell {
+	int kind;
+	double x;
+	const char *s;
+};
+
+struct erk {
+	const struct erk_spec *spec;
+	struct rec_reader in;
+	struct rec_writer out;
+	int ifmt, ofmt;		/* REC_AUTO: follow the input */
+	char delim;
+	int keep_going, replace, prec;
+	char **names;		/* --names, or the header */
+	size_t nnames;
+	int have_names;		/* --names given: input has no header */
+	char *maps;		/* --map, as given */
+	char *units;		/* --unit, as given */
+	const char **onames;	/* result columns */
+	size_t nout;
+	int *orepl;		/* input column a result replaces, or -1 */
+	int *irepl;		/* per input column: result replacing it, or -1 */
+	struct erk_cell *cells;
+	int opened;		/* header seen and written */
+	int held;		/* kind of a record read ahead, or 0 */
+	long nbad, nrec;
+	int failed;		/* the current record is bad */
+	char msg[512];		/* why */
+	int argi;		/* first operand after the options */
+};
+
+void	erk_init(struct erk *, const struct erk_spec *, int, char **);
+void	erk_usage(const char *, ...) __attribute__((noreturn,
+	    format(printf, 1, 2)));
+double	erk_parse_option_number(const char *opt, const char *arg);
+int	erk_open(struct erk *, const char *const *outnames, size_t nout);
+int	erk_next(struct erk *);
+double	erk_get(struct erk *, struct erk_param *);
+int	erk_have(const struct erk_param *);
+void	erk_fail(struct erk *, const struct erk_param *, const char *, ...)
+	    __attribute__((format(printf, 3, 4)));
+int	erk_failed(const struct erk *);
+void	erk_num(struct erk *, size_t, double);
+void	erk_str(struct erk *, size_t, const char *);
+void	erk_emit(struct erk *);
+int	erk_close(struct erk *);
+void	erk_quote(char *, size_t, const char *, size_t);
+
+#endif

@@ -1,0 +1,465 @@
+/*
+ * CSV and TSV records, streamed.  The reader copies each physical line once
+ * into the record buffer and splits it there; a value is copied again only
+ * when it must be decoded (doubled quotes, TSV escapes).  The writer fills
+ * one buffer and writes it out only at record boundaries, so a reader
+ * downstream never sees half a record from a flush.
+ */
+#include <errno.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "num.h"
+#include "rec.h"
+#include "util.h"
+
+#define IBUFSZ	(64 * 1024)
+#define OBUFSZ	(128 * 1024)
+#define INVAL	((size_t)1 << (sizeof(size_t) * 8 - 1))
+
+static size_t	fill(struct rec_reader *);
+static int	read_line(struct rec_reader *);
+static void	raw_append(struct rec_reader *, const char *, size_t);
+static size_t	val_append(struct rec_reader *, const char *, size_t);
+static void	add_field(struct rec_reader *, size_t, size_t, size_t, size_t);
+static int	split_csv(struct rec_reader *);
+static int	split_tsv(struct rec_reader *);
+static void	finish_fields(struct rec_reader *);
+static void	wreserve(struct rec_writer *, size_t);
+
+void (*rec_write_failed)(int);
+
+void
+rec_reader_init(struct rec_reader *r, int fd, int fmt, char delim)
+{
+	memset(r, 0, sizeof(*r));
+	r->fd = fd;
+	r->fmt = fmt;
+	r->delim = delim ? delim : ',';
+	r->icap = IBUFSZ;
+	r->ib = xmalloc(r->icap);
+	r->nextline = 1;
+}
+
+void
+rec_reader_free(struct rec_reader *r)
+{
+	free(r->ib);
+	free(r->raw);
+	free(r->val);
+	free(r->f);
+	free(r->voff);
+	memset(r, 0, sizeof(*r));
+}
+
+/* Read more input after what is buffered; returns the bytes added. */
+static size_t
+fill(struct rec_reader *r)
+{
+	ssize_t n;
+
+	if (r->ipos == r->ilen)
+		r->ipos = r->ilen = 0;
+	if (r->ilen == r->icap) {
+		memmove(r->ib, r->ib + r->ipos, r->ilen - r->ipos);
+		r->ilen -= r->ipos;
+		r->ipos = 0;
+	}
+	for (;;) {
+		n = read(r->fd, r->ib + r->ilen, r->icap - r->ilen);
+		if (n >= 0)
+			break;
+		if (errno != EINTR)
+			die("read error: %s", strerror(errno));
+	}
+	if (n == 0)
+		r->ieof = 1;
+	r->ilen += (size_t)n;
+	return (size_t)n;
+}
+
+/*
+ * Append one physical line, without its '\n', to raw.  Returns 0 at the end
+ * of input when there was nothing left, 1 otherwise (a last line without a
+ * line end counts).
+ */
+static int
+read_line(struct rec_reader *r)
+{
+	const char *p, *nl;
+	size_t n, take;
+	int any = 0;
+
+	for (;;) {
+		if (r->ipos == r->ilen && (r->ieof || fill(r) == 0))
+			return any;
+		p = r->ib + r->ipos;
+		n = r->ilen - r->ipos;
+		nl = memchr(p, '\n', n);
+		take = nl ? (size_t)(nl - p) : n;
+		raw_append(r, p, take);
+		r->ipos += take;
+		any = 1;
+		if (nl) {
+			r->ipos++;
+			r->nextline++;
+			return 1;
+		}
+	}
+}
+
+static void
+raw_append(struct rec_reader *r, const char *s, size_t n)
+{
+	if (r->rawlen + n + 1 > r->rawcap) {
+		r->rawcap = grow(r->rawcap, r->rawlen + n + 1, 256);
+		r->raw = xrealloc(r->raw, r->rawcap);
+	}
+	memcpy(r->raw + r->rawlen, s, n);
+	r->rawlen += n;
+}
+
+/* Append decoded bytes; returns the offset where they start. */
+static size_t
+val_append(struct rec_reader *r, const char *s, size_t n)
+{
+	size_t off = r->vallen;
+
+	if (r->vallen + n > r->valcap) {
+		r->valcap = grow(r->valcap, r->vallen + n, 256);
+		r->val = xrealloc(r->val, r->valcap);
+	}
+	memcpy(r->val + r->vallen, s, n);
+	r->vallen += n;
+	return off;
+}
+
+/* vo is an offset into raw, or INVAL|offset into val. */
+static void
+add_field(struct rec_reader *r, size_t roff, size_t rlen, size_t vo,
+    size_t vlen)
+{
+	if (r->nf == r->fcap) {
+		r->fcap = grow(r->fcap, r->nf + 1, 16);
+		r->f = xrealloc(r->f, r->fcap * sizeof(*r->f));
+		r->voff = xrealloc(r->voff, r->fcap * sizeof(*r->voff));
+	}
+	r->f[r->nf].roff = roff;
+	r->f[r->nf].rlen = rlen;
+	r->f[r->nf].vlen = vlen;
+	r->voff[r->nf] = vo;
+	r->nf++;
+}
+
+/* Pointers are set only now: raw and val may move while a record grows. */
+static void
+finish_fields(struct rec_reader *r)
+{
+	size_t i;
+
+	for (i = 0; i < r->nf; i++) {
+		if (r->voff[i] & INVAL)
+			r->f[i].v = r->val + (r->voff[i] & ~INVAL);
+		else
+			r->f[i].v = r->raw + r->voff[i];
+	}
+}
+
+int
+rec_read(struct rec_reader *r)
+{
+	r->rawlen = r->vallen = r->nf = 0;
+	r->err = NULL;
+	if (!r->started) {
+		r->started = 1;
+		while (r->ilen - r->ipos < 3 && !r->ieof && fill(r) > 0)
+			;
+		if (r->ilen - r->ipos >= 3 &&
+		    memcmp(r->ib + r->ipos, "\xEF\xBB\xBF", 3) == 0)
+			r->ipos += 3;
+	}
+	r->line = r->nextline;
+	if (!read_line(r))
+		return REC_EOF;
+	if (r->rawlen == 0 || (r->rawlen == 1 && r->raw[0] == '\r')) {
+		r->rawlen = 0;
+		return REC_BLANK;
+	}
+	if (r->raw[0] == '#') {
+		if (r->raw[r->rawlen - 1] == '\r')
+			r->rawlen--;
+		return REC_COMMENT;
+	}
+	if (r->fmt == REC_AUTO)
+		r->fmt = memchr(r->raw, '\t', r->rawlen) ? REC_TSV : REC_CSV;
+	return r->fmt == REC_TSV ? split_tsv(r) : split_csv(r);
+}
+
+/*
+ * RFC 4180: a field is either raw bytes up to the delimiter, or a quoted
+ * string in which "" stands for " and delimiters and line ends are data.
+ * A quote inside an unquoted field is taken literally (spreadsheets write
+ * 5" for inches); text after a closing quote is an error, since there is
+ * no telling what was meant.
+ */
+static int
+split_csv(struct rec_reader *r)
+{
+	const char delim = r->delim;
+	const char *q;
+	size_t i = 0, j, end, fstart, vo, vlen, k, before;
+	int doubled;
+
+	end = r->rawlen - (r->raw[r->rawlen - 1] == '\r');
+	for (;;) {
+		fstart = i;
+		if (i < end && r->raw[i] == '"') {
+			j = i + 1;
+			doubled = 0;
+			for (;;) {
+				q = memchr(r->raw + j, '"', r->rawlen - j);
+				if (q == NULL) {
+					/* the field goes on past the line end */
+					raw_append(r, "\n", 1);
+					before = r->rawlen;
+					if (!read_line(r)) {
+						r->err = "unterminated quoted "
+						    "field at end of input";
+						return REC_ERROR;
+					}
+					j = before;
+					continue;
+				}
+				j = (size_t)(q - r->raw);
+				if (j + 1 < r->rawlen && r->raw[j + 1] == '"') {
+					doubled = 1;
+					j += 2;
+					continue;
+				}
+				break;
+			}
+			end = r->rawlen - (r->raw[r->rawlen - 1] == '\r');
+			if (!doubled) {
+				vo = fstart + 1;
+				vlen = j - fstart - 1;
+			} else {
+				vo = r->vallen | INVAL;
+				for (k = fstart + 1; k < j; k++) {
+					val_append(r, r->raw + k, 1);
+					if (r->raw[k] == '"')
+						k++;
+				}
+				vlen = r->vallen - (vo & ~INVAL);
+			}
+			i = j + 1;
+			if (i < end && r->raw[i] != delim) {
+				r->err = "text after the closing quote of a "
+				    "quoted field";
+				add_field(r, fstart, i - fstart, vo, vlen);
+				finish_fields(r);
+				r->rawlen = end;
+				return REC_ERROR;
+			}
+		} else {
+			q = memchr(r->raw + i, delim, end - i);
+			j = q ? (size_t)(q - r->raw) : end;
+			vo = i;
+			vlen = j - i;
+			i = j;
+		}
+		add_field(r, fstart, i - fstart, vo, vlen);
+		if (i >= end)
+			break;
+		i++;	/* the delimiter; a trailing one ends an empty field */
+	}
+	r->rawlen = end;
+	finish_fields(r);
+	return REC_DATA;
+}
+
+/* TSV: tab-separated, no quoting; \t \n \r \\ stand for themselves. */
+static int
+split_tsv(struct rec_reader *r)
+{
+	const char *p, *q, *e;
+	size_t i = 0, j, end, vo, k;
+
+	end = r->rawlen - (r->raw[r->rawlen - 1] == '\r');
+	for (;;) {
+		q = memchr(r->raw + i, '\t', end - i);
+		j = q ? (size_t)(q - r->raw) : end;
+		if (memchr(r->raw + i, '\\', j - i) == NULL) {
+			add_field(r, i, j - i, i, j - i);
+		} else {
+			vo = r->vallen;
+			p = r->raw + i;
+			e = r->raw + j;
+			while (p < e) {
+				char c = *p++;
+				if (c == '\\' && p < e) {
+					switch (*p) {
+					case 't': c = '\t'; p++; break;
+					case 'n': c = '\n'; p++; break;
+					case 'r': c = '\r'; p++; break;
+					case '\\': p++; break;
+					default: break;	/* kept as written */
+					}
+				}
+				val_append(r, &c, 1);
+			}
+			k = r->vallen - vo;
+			add_field(r, i, j - i, vo | INVAL, k);
+		}
+		if (j >= end)
+			break;
+		i = j + 1;
+	}
+	r->rawlen = end;
+	finish_fields(r);
+	return REC_DATA;
+}
+
+void
+rec_writer_init(struct rec_writer *w, int fd, int fmt, char delim)
+{
+	memset(w, 0, sizeof(*w));
+	w->fd = fd;
+	w->fmt = fmt;
+	w->delim = delim ? delim : ',';
+	w->cap = OBUFSZ;
+	w->b = xmalloc(w->cap);
+}
+
+void
+rec_writer_free(struct rec_writer *w)
+{
+	free(w->b);
+	memset(w, 0, sizeof(*w));
+}
+
+static void
+wreserve(struct rec_writer *w, size_t n)
+{
+	if (w->len + n > w->cap) {
+		w->cap = grow(w->cap, w->len + n, OBUFSZ);
+		w->b = xrealloc(w->b, w->cap);
+	}
+}
+
+void
+rec_put(struct rec_writer *w, const char *s, size_t n)
+{
+	wreserve(w, n);
+	memcpy(w->b + w->len, s, n);
+	w->len += n;
+}
+
+void
+rec_putc(struct rec_writer *w, char c)
+{
+	wreserve(w, 1);
+	w->b[w->len++] = c;
+}
+
+void
+rec_sep(struct rec_writer *w)
+{
+	rec_putc(w, w->fmt == REC_TSV ? '\t' : w->delim);
+}
+
+/* One field's value, quoted (CSV) or escaped (TSV) only where needed. */
+void
+rec_put_field(struct rec_writer *w, const char *s, size_t n)
+{
+	size_t i;
+	char c;
+
+	if (w->fmt == REC_TSV) {
+		for (i = 0; i < n; i++) {
+			c = s[i];
+			if (c == '\t' || c == '\n' || c == '\r' || c == '\\') {
+				rec_putc(w, '\\');
+				c = c == '\t' ? 't' : c == '\n' ? 'n' :
+				    c == '\r' ? 'r' : '\\';
+			}
+			rec_putc(w, c);
+		}
+		return;
+	}
+	for (i = 0; i < n; i++)
+		if (s[i] == w->delim || s[i] == '"' || s[i] == '\n' ||
+		    s[i] == '\r')
+			break;
+	/* a leading '#' would read back as a comment line */
+	if (i == n && !(n > 0 && s[0] == '#')) {
+		rec_put(w, s, n);
+		return;
+	}
+	rec_putc(w, '"');
+	for (i = 0; i < n; i++) {
+		if (s[i] == '"')
+			rec_putc(w, '"');
+		rec_putc(w, s[i]);
+	}
+	rec_putc(w, '"');
+}
+
+void
+rec_put_num(struct rec_writer *w, double x)
+{
+	wreserve(w, NUM_BUFSZ);
+	if (w->prec > 0)
+		w->len += (size_t)num_format_prec(x, w->prec, w->b + w->len);
+	else
+		w->len += (size_t)num_format(x, w->b + w->len);
+}
+
+/* The current record's fields: its raw bytes, or re-encoded. */
+void
+rec_write_fields(struct rec_writer *w, const struct rec_reader *r,
+    int same_fmt)
+{
+	size_t i;
+
+	if (same_fmt) {
+		rec_put(w, r->raw, r->rawlen);
+		return;
+	}
+	for (i = 0; i < r->nf; i++) {
+		if (i > 0)
+			rec_sep(w);
+		rec_put_field(w, r->f[i].v, r->f[i].vlen);
+	}
+}
+
+void
+rec_eol(struct rec_writer *w)
+{
+	rec_putc(w, '\n');
+	if (w->len >= OBUFSZ / 2)
+		rec_flush(w);
+}
+
+int
+rec_flush(struct rec_writer *w)
+{
+	size_t off = 0;
+	ssize_t n;
+
+	while (off < w->len) {
+		n = write(w->fd, w->b + off, w->len - off);
+		if (n < 0) {
+			if (errno == EINTR)
+				continue;
+			if (rec_write_failed)
+				rec_write_failed(errno);
+			w->len = 0;
+			return -1;
+		}
+		off += (size_t)n;
+	}
+	w->len = 0;
+	return 0;
+}

@@ -1,0 +1,21 @@
+/*
+ * Small things every program needs: the program's name for messages,
+ * fatal errors, allocation that cannot fail quietly.
+ */
+#ifndef ERKIT_UTIL_H
+#define ERKIT_UTIL_H
+
+#include <stddef.h>
+
+extern const char *progname;
+/* run by die() before it exits, e.g. to flush the records already made */
+extern void (*die_hook)(void);
+
+void	die(const char *, ...) __attribute__((noreturn, format(printf, 1, 2)));
+void	warnx(const char *, ...) __attribute__((format(printf, 1, 2)));
+void	*xmalloc(size_t);
+void	*xrealloc(void *, size_t);
+char	*xstrdup(const char *);
+size_t	grow(size_t cap, size_t need, size_t min);
+
+#endif

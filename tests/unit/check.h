@@ -1,0 +1,71 @@
+/*
+ * Minimal unit-test helpers: each test program includes this file, calls
+ * CHECK/CHECK_NEAR as often as it likes and ends main with
+ * "return check_report(argv[0]);", which prints "N passed, M failed" and
+ * returns non-zero when anything failed.
+ */
+#ifndef ERKIT_CHECK_H
+#define ERKIT_CHECK_H
+
+#include <math.h>
+#include <stdio.h>
+
+static long check_npass, check_nfail;
+
+#define CHECK(cond) check_true((cond) != 0, #cond, __FILE__, __LINE__)
+#define CHECK_MSG(cond, ...) \
+	do { if (!check_true((cond) != 0, #cond, __FILE__, __LINE__)) \
+		{ fprintf(stderr, "    "); fprintf(stderr, __VA_ARGS__); \
+		  fputc('\n', stderr); } } while (0)
+/* |got - want| <= tol * max(1, |want|): relative for big, absolute for small */
+#define CHECK_NEAR(got, want, tol) \
+	check_near((got), (want), (tol), #got, __FILE__, __LINE__)
+/* |got - want| <= tol * |want|, strictly relative */
+#define CHECK_REL(got, want, tol) \
+	check_rel((got), (want), (tol), #got, __FILE__, __LINE__)
+
+static int
+check_true(int ok, const char *what, const char *file, int line)
+{
+	if (ok) {
+		check_npass++;
+		return 1;
+	}
+	check_nfail++;
+	fprintf(stderr, "%s:%d: FAIL: %s\n", file, line, what);
+	return 0;
+}
+
+static int
+check_near(double got, double want, double tol, const char *what,
+    const char *file, int line)
+{
+	double scale = fabs(want) > 1 ? fabs(want) : 1;
+
+	if (fabs(got - want) <= tol * scale)
+		return check_true(1, what, file, line);
+	check_true(0, what, file, line);
+	fprintf(stderr, "    got %.17g, want %.17g (tol %g)\n", got, want, tol);
+	return 0;
+}
+
+static int
+check_rel(double got, double want, double tol, const char *what,
+    const char *file, int line)
+{
+	if (fabs(got - want) <= tol * fabs(want))
+		return check_true(1, what, file, line);
+	check_true(0, what, file, line);
+	fprintf(stderr, "    got %.17g, want %.17g (rel tol %g)\n", got, want,
+	    tol);
+	return 0;
+}
+
+static int
+check_report(const char *prog)
+{
+	printf("%s: %ld passed, %ld failed\n", prog, check_npass, check_nfail);
+	return check_nfail != 0;
+}
+
+#endif
