@@ -55,6 +55,10 @@ static const char common_help[] =
 "  -h, --help            show this help;  --version  show the version\n";
 
 static struct erk *current;	/* for the exit paths' flush */
+/* option tables: static, so the exit paths inside getopt's loop leak nothing */
+#define MAXOPTS 128
+static struct option optbuf[MAXOPTS];
+static char shortbuf[64];
 
 static void	help(const struct erk_spec *);
 static void	flush_current(void);
@@ -130,7 +134,10 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 	while (spec->longopts && spec->longopts[nprog].name)
 		nprog++;
 	n = NCOMMON + spec->npar + nprog + 1;
-	lo = xmalloc(n * sizeof(*lo));
+	if (n > MAXOPTS || (spec->shortopts && strlen(spec->shortopts) >
+	    sizeof(shortbuf) - 8))
+		die("too many options (internal limit)");
+	lo = optbuf;
 	memcpy(lo, common_opts, sizeof(common_opts));
 	for (i = 0; i < spec->npar; i++) {
 		struct erk_param *p = &spec->par[i];
@@ -149,7 +156,7 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 	for (i = 0; i < nprog; i++)
 		lo[NCOMMON + spec->npar + i] = spec->longopts[i];
 	memset(&lo[n - 1], 0, sizeof(lo[0]));
-	so = xmalloc(16 + (spec->shortopts ? strlen(spec->shortopts) : 0));
+	so = shortbuf;
 	strcpy(so, "hd:p:k");
 	if (spec->shortopts)
 		strcat(so, spec->shortopts);
@@ -234,8 +241,6 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 		}
 	}
 	e->argi = optind;
-	free(lo);
-	free(so);
 	apply_lists(e);
 }
 
@@ -434,8 +439,12 @@ same_format(const struct erk *e)
 	    (e->in.fmt == REC_TSV || e->out.delim == e->in.delim);
 }
 
+/*
+ * Read up to the header and find each quantity's column.  Returns 0 on
+ * empty input (then there is nothing to write, not even a header).
+ */
 int
-erk_open(struct erk *e, const char *const *outnames, size_t nout)
+erk_open(struct erk *e)
 {
 	size_t i;
 
@@ -445,14 +454,6 @@ erk_open(struct erk *e, const char *const *outnames, size_t nout)
 	rec_reader_init(&e->in, STDIN_FILENO, e->ifmt, e->delim);
 	rec_writer_init(&e->out, STDOUT_FILENO, REC_CSV, ',');
 	e->out.prec = e->prec;
-	e->nout = nout + (e->keep_going ? 1 : 0);
-	e->onames = xmalloc((e->nout + 1) * sizeof(*e->onames));
-	for (i = 0; i < nout; i++)
-		e->onames[i] = outnames[i];
-	if (e->keep_going)
-		e->onames[nout] = "status";
-	e->cells = xmalloc((e->nout + 1) * sizeof(*e->cells));
-	e->orepl = xmalloc((e->nout + 1) * sizeof(*e->orepl));
 	for (i = 0; i < e->spec->npar; i++) {
 		struct erk_param *p = &e->spec->par[i];
 
@@ -462,9 +463,45 @@ erk_open(struct erk *e, const char *const *outnames, size_t nout)
 	if (!read_header(e))
 		return 0;
 	resolve(e);
+	return 1;
+}
+
+/*
+ * The result columns, appended after the input's (a NULL name: a column
+ * left out in this run, whose cells are ignored), and the header line.
+ */
+void
+erk_columns(struct erk *e, const char *const *outnames, size_t nout)
+{
+	size_t i, j;
+
+	e->nout = nout + (e->keep_going ? 1 : 0);
+	e->onames = xmalloc((e->nout + 1) * sizeof(*e->onames));
+	for (i = 0; i < nout; i++)
+		e->onames[i] = outnames[i];
+	if (e->keep_going)
+		e->onames[nout] = "status";
+	e->cells = xmalloc((e->nout + 1) * sizeof(*e->cells));
+	e->orepl = xmalloc((e->nout + 1) * sizeof(*e->orepl));
+	e->irepl = xmalloc((e->nnames + 1) * sizeof(*e->irepl));
+	for (j = 0; j < e->nnames; j++)
+		e->irepl[j] = -1;
+	for (i = 0; i < e->nout; i++) {
+		e->orepl[i] = -1;
+		for (j = 0; e->onames[i] && j < e->nnames && !e->nopass; j++) {
+			if (strcmp(e->names[j], e->onames[i]) != 0)
+				continue;
+			if (!e->replace)
+				die("column %s is already in the input (use "
+				    "--replace to overwrite it)", e->onames[i]);
+			if (e->orepl[i] < 0) {
+				e->orepl[i] = (int)j;
+				e->irepl[j] = (int)i;
+			}
+		}
+	}
 	write_header(e);
 	e->opened = 1;
-	return 1;
 }
 
 /*
@@ -509,7 +546,7 @@ read_header(struct erk *e)
 	return 1;
 }
 
-/* Find each quantity's column, and where each result goes. */
+/* Find each quantity's column. */
 static void
 resolve(struct erk *e)
 {
@@ -550,31 +587,17 @@ resolve(struct erk *e)
 		}
 		p->col = col;
 	}
-	e->irepl = xmalloc((e->nnames + 1) * sizeof(*e->irepl));
-	for (j = 0; j < e->nnames; j++)
-		e->irepl[j] = -1;
-	for (i = 0; i < e->nout; i++) {
-		e->orepl[i] = -1;
-		for (j = 0; j < e->nnames; j++) {
-			if (strcmp(e->names[j], e->onames[i]) != 0)
-				continue;
-			if (!e->replace)
-				die("column %s is already in the input (use "
-				    "--replace to overwrite it)", e->onames[i]);
-			if (e->orepl[i] < 0) {
-				e->orepl[i] = (int)j;
-				e->irepl[j] = (int)i;
-			}
-		}
-	}
 }
 
 static void
 write_header(struct erk *e)
 {
 	size_t i;
+	int first;
 
-	if (e->have_names || !same_format(e)) {
+	if (e->nopass) {
+		/* results only */
+	} else if (e->have_names || !same_format(e)) {
 		for (i = 0; i < e->nnames; i++) {
 			if (i > 0)
 				rec_sep(&e->out);
@@ -583,11 +606,12 @@ write_header(struct erk *e)
 		}
 	} else
 		rec_put(&e->out, e->in.raw, e->in.rawlen);
-	for (i = 0; i < e->nout; i++) {
-		if (e->orepl[i] >= 0)
+	for (i = 0, first = 1; i < e->nout; i++) {
+		if (e->orepl[i] >= 0 || e->onames[i] == NULL)
 			continue;
-		if (e->nnames > 0 || i > 0)
+		if (!first || (!e->nopass && e->nnames > 0))
 			rec_sep(&e->out);
+		first = 0;
 		rec_put_field(&e->out, e->onames[i], strlen(e->onames[i]));
 	}
 	rec_eol(&e->out);
@@ -723,6 +747,14 @@ erk_num(struct erk *e, size_t i, double x)
 	e->cells[i].x = x;
 }
 
+/* A number, or an empty field where the value is not defined (NaN). */
+void
+erk_num_or_empty(struct erk *e, size_t i, double x)
+{
+	e->cells[i].kind = isnan(x) ? CELL_EMPTY : CELL_NUM;
+	e->cells[i].x = x;
+}
+
 void
 erk_str(struct erk *e, size_t i, const char *s)
 {
@@ -757,6 +789,11 @@ write_record(struct erk *e, int asis)
 		erk_str(e, e->nout - 1, e->failed ? e->msg : "ok");
 	for (i = 0; i < e->nout && plain; i++)
 		plain = e->orepl[i] < 0;
+	if (e->nopass) {	/* rows went out by erk_row; a bad one now */
+		if (e->failed)
+			erk_row(e);
+		return;
+	}
 	if (asis)
 		rec_put(&e->out, r->raw, r->rawlen);
 	else if (plain)
@@ -776,11 +813,42 @@ write_record(struct erk *e, int asis)
 		}
 	}
 	for (i = 0; i < e->nout; i++) {
-		if (!asis && e->orepl[i] >= 0)
+		if ((!asis && e->orepl[i] >= 0) || e->onames[i] == NULL)
 			continue;
 		rec_sep(&e->out);
 		put_cell(e, &e->cells[i]);
 	}
+	rec_eol(&e->out);
+}
+
+/*
+ * A row of results alone, for programs that set nopass (--profile and the
+ * like): any number per record; erk_emit then writes only a bad record's.
+ */
+void
+erk_row(struct erk *e)
+{
+	size_t i;
+
+	int first = 1;
+
+	if (e->keep_going && !e->failed)
+		erk_str(e, e->nout - 1, "ok");
+	for (i = 0; i < e->nout; i++) {
+		if (e->onames[i] == NULL)
+			continue;
+		if (!first)
+			rec_sep(&e->out);
+		first = 0;
+		put_cell(e, &e->cells[i]);
+	}
+	rec_eol(&e->out);
+}
+
+/* A blank line: gnuplot's block separator. */
+void
+erk_blank(struct erk *e)
+{
 	rec_eol(&e->out);
 }
 

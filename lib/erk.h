@@ -7,7 +7,8 @@
  * A program declares its parameters and result columns, then:
  *
  *	erk_init(&e, &spec, argc, argv);
- *	erk_open(&e, outnames, nout);
+ *	if (erk_open(&e))	(0: empty input)
+ *		erk_columns(&e, outnames, nout);
  *	while (erk_next(&e)) {
  *		double h = erk_get(&e, &par[P_H]);
  *		...
@@ -83,6 +84,8 @@ struct erk {
 	int ifmt, ofmt;		/* REC_AUTO: follow the input */
 	char delim;
 	int keep_going, replace, prec;
+	int nopass;		/* set before erk_open: write results only,
+				   not the input fields */
 	char **names;		/* --names, or the header */
 	size_t nnames;
 	int have_names;		/* --names given: input has no header */
@@ -105,7 +108,8 @@ void	erk_init(struct erk *, const struct erk_spec *, int, char **);
 void	erk_usage(const char *, ...) __attribute__((noreturn,
 	    format(printf, 1, 2)));
 double	erk_parse_option_number(const char *opt, const char *arg);
-int	erk_open(struct erk *, const char *const *outnames, size_t nout);
+int	erk_open(struct erk *);
+void	erk_columns(struct erk *, const char *const *outnames, size_t nout);
 int	erk_next(struct erk *);
 double	erk_get(struct erk *, struct erk_param *);
 int	erk_have(const struct erk_param *);
@@ -113,6 +117,9 @@ void	erk_fail(struct erk *, const struct erk_param *, const char *, ...)
 	    __attribute__((format(printf, 3, 4)));
 int	erk_failed(const struct erk *);
 void	erk_num(struct erk *, size_t, double);
+void	erk_num_or_empty(struct erk *, size_t, double);
+void	erk_row(struct erk *);
+void	erk_blank(struct erk *);
 void	erk_str(struct erk *, size_t, const char *);
 void	erk_emit(struct erk *);
 int	erk_close(struct erk *);

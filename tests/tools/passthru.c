@@ -47,7 +47,8 @@ main(int argc, char **argv)
 	double a, b, c;
 
 	erk_init(&e, &spec, argc, argv);
-	erk_open(&e, outnames, NOUT);
+	if (erk_open(&e))
+		erk_columns(&e, outnames, NOUT);
 	while (erk_next(&e)) {
 		a = erk_get(&e, &par[P_A]);
 		b = erk_get(&e, &par[P_B]);

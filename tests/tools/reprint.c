@@ -45,7 +45,8 @@ main(void)
 		}
 		rec_eol(&w);
 	}
-	if (rec_flush(&w) != 0)
-		return 1;
-	return 0;
+	k = rec_flush(&w) != 0;
+	rec_reader_free(&r);
+	rec_writer_free(&w);
+	return k;
 }

@@ -8,15 +8,15 @@
 #define ERKIT_CHECK_H
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 
 static long check_npass, check_nfail;
 
 #define CHECK(cond) check_true((cond) != 0, #cond, __FILE__, __LINE__)
+/* CHECK with a printf-style explanation on failure; an expression */
 #define CHECK_MSG(cond, ...) \
-	do { if (!check_true((cond) != 0, #cond, __FILE__, __LINE__)) \
-		{ fprintf(stderr, "    "); fprintf(stderr, __VA_ARGS__); \
-		  fputc('\n', stderr); } } while (0)
+	check_msg((cond) != 0, #cond, __FILE__, __LINE__, __VA_ARGS__)
 /* |got - want| <= tol * max(1, |want|): relative for big, absolute for small */
 #define CHECK_NEAR(got, want, tol) \
 	check_near((got), (want), (tol), #got, __FILE__, __LINE__)
@@ -24,7 +24,7 @@ static long check_npass, check_nfail;
 #define CHECK_REL(got, want, tol) \
 	check_rel((got), (want), (tol), #got, __FILE__, __LINE__)
 
-static int
+static inline int
 check_true(int ok, const char *what, const char *file, int line)
 {
 	if (ok) {
@@ -36,7 +36,23 @@ check_true(int ok, const char *what, const char *file, int line)
 	return 0;
 }
 
-static int
+static inline int
+check_msg(int ok, const char *what, const char *file, int line,
+    const char *fmt, ...)
+{
+	va_list ap;
+
+	if (check_true(ok, what, file, line))
+		return 1;
+	fprintf(stderr, "    ");
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+	return 0;
+}
+
+static inline int
 check_near(double got, double want, double tol, const char *what,
     const char *file, int line)
 {
@@ -49,7 +65,7 @@ check_near(double got, double want, double tol, const char *what,
 	return 0;
 }
 
-static int
+static inline int
 check_rel(double got, double want, double tol, const char *what,
     const char *file, int line)
 {
@@ -61,7 +77,7 @@ check_rel(double got, double want, double tol, const char *what,
 	return 0;
 }
 
-static int
+static inline int
 check_report(const char *prog)
 {
 	printf("%s: %ld passed, %ld failed\n", prog, check_npass, check_nfail);
