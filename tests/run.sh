@@ -1,8 +1,8 @@
 #!/bin/sh
 # End-to-end cases: each directory under tests/cases holds
-#   cmd      a shell command line, run in that directory with the programs
-#            of build directory B first on PATH and stdin from "input"
-#            (or /dev/null)
+#   cmd      a shell command line, run in an empty scratch directory (for
+#            its temporary files) with the programs of build directory B
+#            first on PATH and stdin from "input" (or /dev/null)
 #   expout   the exact standard output expected (absent: not compared)
 #   experr   the exact standard error expected (absent: must be empty)
 #   status   the exit status expected (absent: 0)
@@ -33,7 +33,9 @@ for d in "$@"; do
 	[ -f "$d/input" ] && in=$d/input
 	want=0
 	[ -f "$d/status" ] && want=$(cat "$d/status")
-	(cd "$d" && sh ./cmd <"$in" >"$tmp/out" 2>"$tmp/err")
+	rm -rf "$tmp/work"
+	mkdir "$tmp/work"
+	(cd "$tmp/work" && sh "$d/cmd" <"$in" >"$tmp/out" 2>"$tmp/err")
 	got=$?
 	ok=1
 	if [ "$got" != "$want" ]; then

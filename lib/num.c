@@ -1,0 +1,836 @@
+/*
+ * Number parsing and printing.
+ *
+ * Printing uses Ryu (Ulf Adams, "Ryu: fast float-to-string conversion",
+ * PLDI 2018): the shortest digit string in the rounding interval of x,
+ * found with 128-bit fixed-point multiplications by powers of 5 and no
+ * bignums.  Parsing validates the grammar in one pass, then tries
+ * Clinger's fast path, then Eisel-Lemire (D. Lemire, "Number parsing at a
+ * gigabyte per second", 2021), and leaves the rare undecidable cases to
+ * strtod.  The tables come from gen_pow5.c at build time.
+ */
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "num.h"
+#include "pow5_tables.h"
+
+__extension__ typedef unsigned __int128 u128;
+
+#define MANT_BITS	52
+#define MANT_MASK	((UINT64_C(1) << MANT_BITS) - 1)
+#define EXP_BIAS	1023
+#define EXP_INF		0x7ff
+
+/*
+ * Digits kept for strtod: a double's rounding is decided by at most 767
+ * significant digits (the longest exact midpoint), so the first 800 plus a
+ * sticky nonzero digit give strtod the same answer as the whole string.
+ */
+#define SLOW_DIGITS	800
+
+/* Exponent digits stop accumulating here: far beyond any possible effect */
+#define EXP_CAP		INT64_C(100000000000000000)
+
+struct decimal {
+	uint64_t	 m;		/* value is m * 10^e */
+	int32_t		 e;
+};
+
+/* A well-formed decimal: digits ip[0..ni) fp[0..nf) times 10^ex */
+struct digits {
+	const char	*ip, *fp;
+	size_t		 ni, nf;
+	int64_t		 ex;
+	int		 neg;
+};
+
+static int32_t	 pow5bits(int32_t);
+static uint32_t	 log10pow2(int32_t);
+static uint32_t	 log10pow5(int32_t);
+static uint32_t	 pow5factor(uint64_t);
+static int	 multipleofpow5(uint64_t, uint32_t);
+static int	 multipleofpow2(uint64_t, uint32_t);
+static uint64_t	 mulshift64(uint64_t, const uint64_t *, int32_t);
+static int	 drop(uint64_t *, uint64_t *, uint64_t *, uint64_t);
+static struct decimal d2d(uint64_t, uint32_t);
+static struct decimal shortest(uint64_t, uint32_t);
+static int	 declen(uint64_t);
+static void	 put_digits(char *, uint64_t, int);
+static void	 put8(char *, uint32_t);
+static int	 layout(char *, int, uint64_t, int, int, int);
+static int	 special(char *, int, uint64_t);
+static int	 parse_special(const char *, const char *, int, double *);
+static int	 clz64(uint64_t);
+static int32_t	 power10to2(int32_t);
+static int	 eisel_lemire(uint64_t, int32_t, uint64_t *);
+static int	 convert(const struct digits *, uint64_t, int64_t, int,
+		    double *);
+static int	 convert_long(const struct digits *, double *);
+static int	 slow_convert(const struct digits *, double *);
+static int	 is_digit(char);
+static double	 bits2d(uint64_t);
+
+static const char digits2[201] =
+	"00010203040506070809" "10111213141516171819"
+	"20212223242526272829" "30313233343536373839"
+	"40414243444546474849" "50515253545556575859"
+	"60616263646566676869" "70717273747576777879"
+	"80818283848586878889" "90919293949596979899";
+
+static const uint64_t pow10_u64[20] = {
+	UINT64_C(1), UINT64_C(10), UINT64_C(100), UINT64_C(1000),
+	UINT64_C(10000), UINT64_C(100000), UINT64_C(1000000),
+	UINT64_C(10000000), UINT64_C(100000000), UINT64_C(1000000000),
+	UINT64_C(10000000000), UINT64_C(100000000000),
+	UINT64_C(1000000000000), UINT64_C(10000000000000),
+	UINT64_C(100000000000000), UINT64_C(1000000000000000),
+	UINT64_C(10000000000000000), UINT64_C(100000000000000000),
+	UINT64_C(1000000000000000000), UINT64_C(10000000000000000000)
+};
+
+/* Exactly representable powers of ten, for Clinger's fast path */
+static const double pow10_dbl[23] = {
+	1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
+};
+
+/* ---------------------------------------------------------------- Ryu */
+
+/* bit length of 5^e, 0 <= e <= 3528 (checked against bignums by gen_pow5) */
+static int32_t
+pow5bits(int32_t e)
+{
+	return (int32_t)(((uint32_t)e * 1217359) >> 19) + 1;
+}
+
+/* floor(log10(2^e)), 0 <= e <= 1650 */
+static uint32_t
+log10pow2(int32_t e)
+{
+	return ((uint32_t)e * 78913) >> 18;
+}
+
+/* floor(log10(5^e)), 0 <= e <= 2620 */
+static uint32_t
+log10pow5(int32_t e)
+{
+	return ((uint32_t)e * 732923) >> 20;
+}
+
+static uint32_t
+pow5factor(uint64_t v)
+{
+	uint32_t n = 0;
+
+	while (v % 5 == 0) {
+		v /= 5;
+		n++;
+	}
+	return n;
+}
+
+static int
+multipleofpow5(uint64_t v, uint32_t p)
+{
+	return pow5factor(v) >= p;
+}
+
+static int
+multipleofpow2(uint64_t v, uint32_t p)
+{
+	return (v & ((UINT64_C(1) << p) - 1)) == 0;
+}
+
+/* (m * mul) >> j for a 125-bit table entry mul; j >= 64 here */
+static uint64_t
+mulshift64(uint64_t m, const uint64_t *mul, int32_t j)
+{
+	u128 b0 = (u128)m * mul[0];
+	u128 b2 = (u128)m * mul[1];
+
+	return (uint64_t)(((b0 >> 64) + b2) >> (j - 64));
+}
+
+/* divide the bounds by p; was the removed part of vr at least half? */
+static inline int
+drop(uint64_t *vr, uint64_t *vp, uint64_t *vm, uint64_t p)
+{
+	uint64_t q = *vr / p;
+	int up = *vr - q * p >= p / 2;
+
+	*vr = q;
+	*vp /= p;
+	*vm /= p;
+	return up;
+}
+
+/*
+ * The shortest decimal in the rounding interval of the finite, nonzero
+ * double with fields (mant, ex); among the shortest, the closest.
+ */
+static struct decimal
+d2d(uint64_t mant, uint32_t ex)
+{
+	struct decimal d;
+	uint64_t m2, mv, vr, vp, vm, out, vpdiv, vmdiv, vrdiv;
+	int32_t e2, e10, removed = 0;
+	uint32_t mmshift, q, vrmod, vmmod;
+	int accept, vmzeros = 0, vrzeros = 0, roundup = 0;
+	uint8_t lastdigit = 0;
+
+	/* x = m2 * 2^(e2+2); the interval is [mv-1-mmshift, mv+2] * 2^e2 */
+	if (ex == 0) {
+		e2 = 1 - EXP_BIAS - MANT_BITS - 2;
+		m2 = mant;
+	} else {
+		e2 = (int32_t)ex - EXP_BIAS - MANT_BITS - 2;
+		m2 = (UINT64_C(1) << MANT_BITS) | mant;
+	}
+	accept = (m2 & 1) == 0;	/* round-half-even reads bounds back */
+	mv = 4 * m2;
+	/* mm = mv - 2, except at a power of two, where the next double
+	 * down is only half as far away: mm = mv - 1 */
+	mmshift = mant != 0 || ex <= 1;
+
+	/*
+	 * Scale the three bounds by 10^-e10 (or multiply by 5^-e2 and shift)
+	 * and note whether the exact products end in zeros: only then can a
+	 * bound be hit exactly or the removed digits be exactly ...500.
+	 */
+	if (e2 >= 0) {
+		int32_t k, i;
+
+		q = log10pow2(e2) - (e2 > 3);
+		e10 = (int32_t)q;
+		k = POW5_INV_BITCOUNT + pow5bits((int32_t)q) - 1;
+		i = -e2 + (int32_t)q + k;
+		vr = mulshift64(mv, pow5_inv_split[q], i);
+		vp = mulshift64(mv + 2, pow5_inv_split[q], i);
+		vm = mulshift64(mv - 1 - mmshift, pow5_inv_split[q], i);
+		if (q <= 21) {
+			/* only one of mp, mv, mm can be a multiple of 5 */
+			if (mv % 5 == 0)
+				vrzeros = multipleofpow5(mv, q);
+			else if (accept)
+				vmzeros = multipleofpow5(mv - 1 - mmshift, q);
+			else
+				vp -= multipleofpow5(mv + 2, q);
+		}
+	} else {
+		int32_t i, k, j;
+
+		q = log10pow5(-e2) - (-e2 > 1);
+		e10 = (int32_t)q + e2;
+		i = -e2 - (int32_t)q;
+		k = pow5bits(i) - POW5_BITCOUNT;
+		j = (int32_t)q - k;
+		vr = mulshift64(mv, pow5_split[i], j);
+		vp = mulshift64(mv + 2, pow5_split[i], j);
+		vm = mulshift64(mv - 1 - mmshift, pow5_split[i], j);
+		if (q <= 1) {
+			/* mv has >= 2 trailing zero bits, mp one, mm one iff
+			 * mmshift */
+			vrzeros = 1;
+			if (accept)
+				vmzeros = mmshift == 1;
+			else
+				vp--;
+		} else if (q < 63) {
+			vrzeros = multipleofpow2(mv, q);
+		}
+	}
+
+	/* Drop digits while the interval still holds a shorter number */
+	if (vmzeros || vrzeros) {
+		/* rare general case: track exactness for ties and bounds */
+		for (;;) {
+			vpdiv = vp / 10;
+			vmdiv = vm / 10;
+			if (vpdiv <= vmdiv)
+				break;
+			vmmod = (uint32_t)(vm - 10 * vmdiv);
+			vrdiv = vr / 10;
+			vrmod = (uint32_t)(vr - 10 * vrdiv);
+			vmzeros &= vmmod == 0;
+			vrzeros &= lastdigit == 0;
+			lastdigit = (uint8_t)vrmod;
+			vr = vrdiv;
+			vp = vpdiv;
+			vm = vmdiv;
+			removed++;
+		}
+		if (vmzeros) {
+			for (;;) {
+				vmdiv = vm / 10;
+				vmmod = (uint32_t)(vm - 10 * vmdiv);
+				if (vmmod != 0)
+					break;
+				vpdiv = vp / 10;
+				vrdiv = vr / 10;
+				vrmod = (uint32_t)(vr - 10 * vrdiv);
+				vrzeros &= lastdigit == 0;
+				lastdigit = (uint8_t)vrmod;
+				vr = vrdiv;
+				vp = vpdiv;
+				vm = vmdiv;
+				removed++;
+			}
+		}
+		/* exactly ...5000: round half to even */
+		if (vrzeros && lastdigit == 5 && vr % 2 == 0)
+			lastdigit = 4;
+		out = vr + ((vr == vm && (!accept || !vmzeros)) ||
+		    lastdigit >= 5);
+	} else {
+		/*
+		 * Common case: only the highest removed digit decides the
+		 * rounding, and since "the interval holds a number with k
+		 * fewer digits" is monotone in k, the digits can go in
+		 * chunks of 8, 4, 2, 1 (short outputs are typical of data).
+		 */
+		while (vp / 100000000 > vm / 100000000) {
+			roundup = drop(&vr, &vp, &vm, 100000000);
+			removed += 8;
+		}
+		if (vp / 10000 > vm / 10000) {
+			roundup = drop(&vr, &vp, &vm, 10000);
+			removed += 4;
+		}
+		if (vp / 100 > vm / 100) {
+			roundup = drop(&vr, &vp, &vm, 100);
+			removed += 2;
+		}
+		if (vp / 10 > vm / 10) {
+			roundup = drop(&vr, &vp, &vm, 10);
+			removed++;
+		}
+		out = vr + (vr == vm || roundup);
+	}
+	d.m = out;
+	d.e = e10 + removed;
+	return d;
+}
+
+/*
+ * d2d without trailing zeros in the digits.  Integers below 2^53 (counts,
+ * indices: common in data) are their own shortest form, since any number
+ * with fewer digits is a multiple of 10 that x is not, so at least 1 away.
+ */
+static struct decimal
+shortest(uint64_t mant, uint32_t ex)
+{
+	struct decimal d;
+	int32_t sh = EXP_BIAS + MANT_BITS - (int32_t)ex;
+	uint64_t m2 = (UINT64_C(1) << MANT_BITS) | mant;
+
+	if (ex != 0 && sh >= 0 && sh <= MANT_BITS &&
+	    (m2 & ((UINT64_C(1) << sh) - 1)) == 0) {
+		d.m = m2 >> sh;
+		d.e = 0;
+	} else
+		d = d2d(mant, ex);
+
+	while (d.m % 10 == 0) {
+		d.m /= 10;
+		d.e++;
+	}
+	return d;
+}
+
+/* ----------------------------------------------------------- output */
+
+/* number of decimal digits of v > 0, without divisions */
+static int
+declen(uint64_t v)
+{
+	/* 1233 / 4096 ~ log10(2): t is floor(log10(v)) or one more */
+	int t = ((64 - clz64(v)) * 1233) >> 12;
+
+	return t + 1 - (v < pow10_u64[t]);
+}
+
+/* exactly 8 digits of v < 10^8, leading zeros included */
+static void
+put8(char *d, uint32_t v)
+{
+	uint32_t hi = v / 10000, lo = v % 10000;
+
+	memcpy(d, digits2 + 2 * (hi / 100), 2);
+	memcpy(d + 2, digits2 + 2 * (hi % 100), 2);
+	memcpy(d + 4, digits2 + 2 * (lo / 100), 2);
+	memcpy(d + 6, digits2 + 2 * (lo % 100), 2);
+}
+
+/* the n digits of v (10^(n-1) <= v < 10^n, n <= 17) into d[0..n) */
+static void
+put_digits(char *d, uint64_t v, int n)
+{
+	char *p = d + n;
+	uint32_t v32, r;
+
+	if (v >> 32 != 0) {
+		/* v < 10^17, so one 8-digit chunk leaves v < 2^32 */
+		uint64_t hi = v / 100000000;
+
+		p -= 8;
+		put8(p, (uint32_t)(v - hi * 100000000));
+		v = hi;
+	}
+	v32 = (uint32_t)v;
+	while (v32 >= 100) {
+		r = v32 % 100;
+		v32 /= 100;
+		p -= 2;
+		memcpy(p, digits2 + 2 * r, 2);
+	}
+	if (v32 >= 10) {
+		p -= 2;
+		memcpy(p, digits2 + 2 * v32, 2);
+	} else
+		*--p = (char)('0' + v32);
+}
+
+/*
+ * Write m (n digits, no trailing zeros) as %g would with its exponent x
+ * (of the leading digit): fixed when -4 <= x < fixmax, else scientific.
+ */
+static int
+layout(char *buf, int neg, uint64_t m, int n, int x, int fixmax)
+{
+	char *p = buf;
+
+	if (neg)
+		*p++ = '-';
+	if (x >= -4 && x < fixmax) {
+		if (x < 0) {
+			memcpy(p, "0.0000", 6);
+			p += 1 - x;
+			put_digits(p, m, n);
+			p += n;
+		} else if (x >= n - 1) {
+			put_digits(p, m, n);
+			p += n;
+			memset(p, '0', (size_t)(x - n + 1));
+			p += x - n + 1;
+		} else {
+			/* digits one place right, then the integer part
+			 * (at most 16 bytes) back over the gap */
+			put_digits(p + 1, m, n);
+			memmove(p, p + 1, (size_t)x + 1);
+			p[x + 1] = '.';
+			p += n + 1;
+		}
+	} else {
+		put_digits(p + 1, m, n);
+		p[0] = p[1];
+		if (n > 1) {
+			p[1] = '.';
+			p += n + 1;
+		} else
+			p++;
+		*p++ = 'e';
+		if (x < 0) {
+			*p++ = '-';
+			x = -x;
+		} else
+			*p++ = '+';
+		if (x >= 100) {
+			*p++ = (char)('0' + x / 100);
+			x %= 100;
+		}
+		memcpy(p, digits2 + 2 * x, 2);
+		p += 2;
+	}
+	*p = '\0';
+	return (int)(p - buf);
+}
+
+/* nan, inf, zero: the spellings are ours, not printf's */
+static int
+special(char *buf, int neg, uint64_t mant)
+{
+	const char *s;
+
+	if (mant != 0)
+		s = "nan";
+	else
+		s = neg ? "-inf" : "inf";
+	memcpy(buf, s, strlen(s) + 1);
+	return (int)strlen(s);
+}
+
+int
+num_format(double x, char *buf)
+{
+	struct decimal d;
+	uint64_t bits, mant;
+	uint32_t ex;
+	int neg, n;
+
+	memcpy(&bits, &x, sizeof(bits));
+	neg = (int)(bits >> 63);
+	mant = bits & MANT_MASK;
+	ex = (uint32_t)(bits >> MANT_BITS) & EXP_INF;
+	if (ex == EXP_INF)
+		return special(buf, neg, mant);
+	if (ex == 0 && mant == 0) {
+		if (neg) {
+			memcpy(buf, "-0", 3);
+			return 2;
+		}
+		memcpy(buf, "0", 2);
+		return 1;
+	}
+	d = shortest(mant, ex);
+	n = declen(d.m);
+	return layout(buf, neg, d.m, n, d.e + n - 1, 17);
+}
+
+/*
+ * Rounding the shortest digits s to prec < n digits gives the same as
+ * rounding x itself, unless s is exactly a prec-digit midpoint: any
+ * midpoint strictly between x and s would be a number of at most n digits
+ * in the rounding interval closer to x than s, which Ryu excludes.  With
+ * n <= prec <= 15 and x normal, s is within half an ulp of x and the ulp
+ * is below the prec-digit spacing, so s itself is the rounding.  All else
+ * (prec 16, 17, subnormals, exact midpoints) goes to printf.
+ */
+int
+num_format_prec(double x, int prec, char *buf)
+{
+	struct decimal d;
+	uint64_t bits, mant, hi, rem, half;
+	uint32_t ex;
+	int neg, n, xe;
+
+	if (prec < 1)
+		prec = 1;
+	if (prec > 17)
+		prec = 17;
+	memcpy(&bits, &x, sizeof(bits));
+	neg = (int)(bits >> 63);
+	mant = bits & MANT_MASK;
+	ex = (uint32_t)(bits >> MANT_BITS) & EXP_INF;
+	if (ex == EXP_INF)
+		return special(buf, neg, mant);
+	if (ex == 0 && mant == 0)
+		return num_format(x, buf);
+	d = shortest(mant, ex);
+	n = declen(d.m);
+	xe = d.e + n - 1;
+	if (n > prec) {
+		hi = d.m / pow10_u64[n - prec];
+		rem = d.m - hi * pow10_u64[n - prec];
+		half = pow10_u64[n - prec] / 2;
+		if (rem == half)
+			goto slow;
+		if (rem > half && ++hi == pow10_u64[prec]) {
+			hi /= 10;
+			xe++;
+		}
+		while (hi % 10 == 0)
+			hi /= 10;
+		return layout(buf, neg, hi, declen(hi), xe, prec);
+	}
+	if (prec <= 15 && ex != 0)
+		return layout(buf, neg, d.m, n, xe, prec);
+slow:
+	/* exact by definition; x is finite, and the C locale is in force */
+	return snprintf(buf, NUM_BUFSZ, "%.*g", prec, x);
+}
+
+/* ------------------------------------------------------------ input */
+
+static double
+bits2d(uint64_t bits)
+{
+	double d;
+
+	memcpy(&d, &bits, sizeof(d));
+	return d;
+}
+
+static int
+clz64(uint64_t v)
+{
+	int n = 0;
+
+#if defined(__GNUC__) || defined(__clang__)
+	if (v != 0)
+		return __builtin_clzll(v);
+#endif
+	if (v == 0)
+		return 64;
+	while (!(v >> 63)) {
+		v <<= 1;
+		n++;
+	}
+	return n;
+}
+
+/* floor(q * log2(10)) + 63, for |q| <= 400 (217706 / 2^16 ~ log2 10) */
+static int32_t
+power10to2(int32_t q)
+{
+	int32_t t = 217706 * q;
+
+	/* floor division without relying on >> of negative numbers */
+	return (t >= 0 ? t / 65536 : -((-t + 65535) / 65536)) + 63;
+}
+
+/*
+ * Eisel-Lemire: the bits of the double nearest w * 10^q (w != 0,
+ * POW5_128_MINQ <= q <= POW5_128_MAXQ) from a 128-bit approximation of
+ * w * 5^q.  Returns 0 when that approximation cannot decide.
+ */
+static int
+eisel_lemire(uint64_t w, int32_t q, uint64_t *bits)
+{
+	const uint64_t *pow = pow5_128[q - POW5_128_MINQ];
+	u128 prod;
+	uint64_t hi, lo, m, h2;
+	int lz, upper, shift;
+	int32_t e2;
+
+	lz = clz64(w);
+	w <<= lz;
+	prod = (u128)w * pow[1];
+	hi = (uint64_t)(prod >> 64);
+	lo = (uint64_t)prod;
+	/* the bits below the mantissa + rounding bit are all ones: refine */
+	if ((hi & 0x1ff) == 0x1ff) {
+		h2 = (uint64_t)(((u128)w * pow[0]) >> 64);
+		lo += h2;
+		if (h2 > lo)
+			hi++;
+	}
+	/* still ambiguous, and 5^q is not exact in 128 bits */
+	if (lo == UINT64_MAX && (q < -27 || q > 55))
+		return 0;
+	upper = (int)(hi >> 63);
+	shift = upper + 64 - MANT_BITS - 3;
+	m = hi >> shift;		/* 54 bits: mantissa + rounding bit */
+	e2 = power10to2(q) + upper - lz + EXP_BIAS;
+	if (e2 <= 0) {
+		/* subnormal: no exact ties are possible this far down */
+		if (-e2 + 1 >= 64) {
+			*bits = 0;
+			return 1;
+		}
+		m >>= -e2 + 1;
+		m += m & 1;
+		m >>= 1;
+		/* m == 2^52 after rounding up is DBL_MIN: same bits */
+		*bits = m;
+		return 1;
+	}
+	/* an exact tie (possible only for small q): round to even */
+	if (lo <= 1 && q >= -4 && q <= 23 && (m & 3) == 1 &&
+	    (m << shift) == hi)
+		m &= ~UINT64_C(1);
+	m += m & 1;
+	m >>= 1;
+	if (m >= UINT64_C(2) << MANT_BITS) {
+		m = UINT64_C(1) << MANT_BITS;
+		e2++;
+	}
+	m &= MANT_MASK;
+	if (e2 >= EXP_INF) {
+		*bits = (uint64_t)EXP_INF << MANT_BITS;
+		return 1;
+	}
+	*bits = m | (uint64_t)e2 << MANT_BITS;
+	return 1;
+}
+
+/* [+-]? ( inf | infinity | nan ), case-insensitive */
+static int
+parse_special(const char *p, const char *end, int neg, double *out)
+{
+	static const char *const names[] = { "inf", "infinity", "nan" };
+	size_t len = (size_t)(end - p), i, j;
+
+	for (i = 0; i < 3; i++) {
+		if (strlen(names[i]) != len)
+			continue;
+		for (j = 0; j < len; j++)
+			if ((p[j] | 0x20) != names[i][j])
+				break;
+		if (j < len)
+			continue;
+		if (i < 2)
+			*out = neg ? -HUGE_VAL : HUGE_VAL;
+		else
+			*out = neg ? -NAN : NAN;
+		return NUM_OK;
+	}
+	return NUM_BAD;
+}
+
+/*
+ * Value of w * 10^q, with trunc set when nonzero digits were dropped after
+ * w (the value then lies strictly between w and w + 1 times 10^q).  ds is
+ * the whole digit string, for the slow path.
+ */
+static int
+convert(const struct digits *ds, uint64_t w, int64_t q, int trunc,
+    double *out)
+{
+	uint64_t b1, b2;
+	double d;
+
+	if (w == 0) {
+		*out = ds->neg ? -0.0 : 0.0;
+		return NUM_OK;
+	}
+	/* these are decided whatever the dropped digits are */
+	if (q > POW5_128_MAXQ) {
+		*out = ds->neg ? -HUGE_VAL : HUGE_VAL;
+		return NUM_RANGE;
+	}
+	if (q < POW5_128_MINQ) {
+		*out = ds->neg ? -0.0 : 0.0;
+		return NUM_OK;
+	}
+#if FLT_EVAL_METHOD == 0
+	/* Clinger: one correctly rounded operation on exact operands */
+	if (!trunc && w <= UINT64_C(1) << 53 && q >= -22 && q <= 22) {
+		d = (double)w;
+		d = q < 0 ? d / pow10_dbl[-q] : d * pow10_dbl[q];
+		*out = ds->neg ? -d : d;
+		return NUM_OK;
+	}
+#endif
+	if (!eisel_lemire(w, (int32_t)q, &b1))
+		return slow_convert(ds, out);
+	/* rounding is monotonic: if both ends agree, so does the value */
+	if (trunc && (!eisel_lemire(w + 1, (int32_t)q, &b2) || b1 != b2))
+		return slow_convert(ds, out);
+	d = bits2d(b1);
+	*out = ds->neg ? -d : d;
+	return b1 >> MANT_BITS == EXP_INF ? NUM_RANGE : NUM_OK;
+}
+
+#define DIGIT(ds, k) ((k) < (ds)->ni ? (ds)->ip[(k)] : (ds)->fp[(k) - (ds)->ni])
+
+/* More than 19 digits: keep the first 19 significant ones. */
+static int
+convert_long(const struct digits *ds, double *out)
+{
+	uint64_t w = 0;
+	size_t k, nd = ds->ni + ds->nf, lead = 0, take;
+	int trunc = 0;
+
+	while (lead < nd && DIGIT(ds, lead) == '0')
+		lead++;
+	take = nd - lead <= 19 ? nd : lead + 19;
+	for (k = lead; k < take; k++)
+		w = w * 10 + (uint64_t)(DIGIT(ds, k) - '0');
+	for (k = take; k < nd && !trunc; k++)
+		trunc = DIGIT(ds, k) != '0';
+	return convert(ds, w, ds->ex - (int64_t)ds->nf + (int64_t)(nd - take),
+	    trunc, out);
+}
+
+/*
+ * strtod on a NUL-terminated, bounded copy: the significant digits (at
+ * most SLOW_DIGITS, then a sticky '1' if anything nonzero follows) and an
+ * adjusted exponent.  Only reached with a moderate exponent.
+ */
+static int
+slow_convert(const struct digits *ds, double *out)
+{
+	char buf[SLOW_DIGITS + 32], *p = buf;
+	size_t k, nd = ds->ni + ds->nf, lead = 0;
+	int64_t e;
+	int saved = errno, rc = NUM_OK;
+	double d;
+
+	while (lead < nd && DIGIT(ds, lead) == '0')
+		lead++;
+	for (k = lead; k < nd && k < lead + SLOW_DIGITS; k++)
+		*p++ = DIGIT(ds, k);
+	e = ds->ex - (int64_t)ds->nf + (int64_t)(nd - k);
+	for (; k < nd; k++)
+		if (DIGIT(ds, k) != '0') {
+			*p++ = '1';
+			e--;
+			break;
+		}
+	snprintf(p, sizeof(buf) - (size_t)(p - buf), "e%lld", (long long)e);
+	errno = 0;
+	d = strtod(buf, NULL);
+	if (errno == ERANGE && isinf(d))
+		rc = NUM_RANGE;
+	errno = saved;
+	*out = ds->neg ? -d : d;
+	return rc;
+}
+
+#undef DIGIT
+
+static int
+is_digit(char c)
+{
+	return (unsigned char)(c - '0') < 10;
+}
+
+int
+num_parse(const char *s, size_t len, double *out)
+{
+	struct digits ds;
+	const char *p = s, *end = s + len;
+	uint64_t w = 0;
+	int eneg = 0;
+
+	if (len == 0)
+		return NUM_EMPTY;
+	ds.neg = 0;
+	if (*p == '+' || *p == '-') {
+		ds.neg = *p == '-';
+		p++;
+	}
+	if (p == end)
+		return NUM_BAD;
+	if (!is_digit(*p) && *p != '.')
+		return parse_special(p, end, ds.neg, out);
+	/* w wraps for more than 19 digits; convert_long starts over then */
+	for (ds.ip = p; p < end && is_digit(*p); p++)
+		w = w * 10 + (uint64_t)(*p - '0');
+	ds.ni = (size_t)(p - ds.ip);
+	ds.fp = NULL;
+	ds.nf = 0;
+	if (p < end && *p == '.') {
+		for (ds.fp = ++p; p < end && is_digit(*p); p++)
+			w = w * 10 + (uint64_t)(*p - '0');
+		ds.nf = (size_t)(p - ds.fp);
+	}
+	if (ds.ni + ds.nf == 0)
+		return NUM_BAD;
+	ds.ex = 0;
+	if (p < end && (*p == 'e' || *p == 'E')) {
+		p++;
+		if (p < end && (*p == '+' || *p == '-')) {
+			eneg = *p == '-';
+			p++;
+		}
+		if (p == end || !is_digit(*p))
+			return NUM_BAD;
+		for (; p < end && is_digit(*p); p++)
+			if (ds.ex < EXP_CAP)
+				ds.ex = ds.ex * 10 + (*p - '0');
+		if (eneg)
+			ds.ex = -ds.ex;
+	}
+	if (p != end)
+		return NUM_BAD;
+	if (ds.ni + ds.nf > 19)
+		return convert_long(&ds, out);
+	return convert(&ds, w, ds.ex - (int64_t)ds.nf, 0, out);
+}
