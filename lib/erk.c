@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "deriv.h"
 #include "erk.h"
 #include "num.h"
 #include "util.h"
@@ -73,6 +74,11 @@ static void	write_header(struct erk *);
 static void	write_record(struct erk *, int);
 static void	bad_record(struct erk *, const char *);
 static int	same_format(const struct erk *);
+static int	fill_window(struct erk *);
+static void	bytes_append(char **, size_t *, size_t *, const char *,
+		    size_t);
+static int	parse_param(const struct rec_reader *, const struct erk_param *,
+		    double *, char *, size_t);
 static void	bad_option(const struct option *, const char *)
 		    __attribute__((noreturn));
 static void	check_value(const struct erk_param *);
@@ -460,10 +466,23 @@ erk_open(struct erk *e)
 		if (p->optset && !(p->flags & PAR_USED))
 			erk_usage("--%s is not used in this mode", p->name);
 	}
+	e->nslot = 2 * (size_t)e->win + 2;
+	e->ring = xmalloc(e->nslot * sizeof(*e->ring));
+	memset(e->ring, 0, e->nslot * sizeof(*e->ring));
+	e->cur = -1;
+	e->cr = &e->in;
 	if (!read_header(e))
 		return 0;
 	resolve(e);
+	if (e->readonly)
+		e->opened = 1;
 	return 1;
+}
+
+void
+erk_window(struct erk *e, int k)
+{
+	e->win = k > 0 ? k : 0;
 }
 
 /*
@@ -520,8 +539,10 @@ read_header(struct erk *e)
 		if (k == REC_EOF)
 			return 0;
 		if (k == REC_COMMENT || k == REC_BLANK) {
-			rec_put(&e->out, e->in.raw, e->in.rawlen);
-			rec_eol(&e->out);
+			if (!e->readonly) {
+				rec_put(&e->out, e->in.raw, e->in.rawlen);
+				rec_eol(&e->out);
+			}
 			continue;
 		}
 		break;
@@ -617,40 +638,99 @@ write_header(struct erk *e)
 	rec_eol(&e->out);
 }
 
-int
-erk_next(struct erk *e)
+/* Read ahead until the window around the next record is full. */
+static int
+fill_window(struct erk *e)
 {
-	char msg[128];
-	size_t i;
+	struct erk_slot *sl;
 	int k;
 
-	if (!e->opened)
-		return 0;
-	for (;;) {
+	while (!e->eof && e->head <= e->cur + e->win) {
 		if (e->held) {	/* read while looking for a header */
 			k = e->held;
 			e->held = 0;
 		} else
 			k = rec_read(&e->in);
-		if (k == REC_EOF)
-			return 0;
+		if (k == REC_EOF) {
+			e->eof = 1;
+			break;
+		}
 		if (k == REC_COMMENT || k == REC_BLANK) {
-			rec_put(&e->out, e->in.raw, e->in.rawlen);
-			rec_eol(&e->out);
+			if (!e->readonly) {
+				bytes_append(&e->pend, &e->pendlen,
+				    &e->pendcap, e->in.raw, e->in.rawlen);
+				bytes_append(&e->pend, &e->pendlen,
+				    &e->pendcap, "\n", 1);
+			}
 			continue;
+		}
+		sl = &e->ring[(size_t)e->head % e->nslot];
+		rec_swap(&e->in, &sl->r);
+		sl->kind = k;
+		/* the waiting lines go out just before this record */
+		{
+			char *t = sl->pre;
+			size_t tc = sl->precap;
+
+			sl->pre = e->pend;
+			sl->prelen = e->pendlen;
+			sl->precap = e->pendcap;
+			e->pend = t;
+			e->pendcap = tc;
+			e->pendlen = 0;
+		}
+		e->head++;
+	}
+	return e->cur < e->head;
+}
+
+static void
+bytes_append(char **b, size_t *len, size_t *cap, const char *s, size_t n)
+{
+	if (*len + n > *cap) {
+		*cap = grow(*cap, *len + n, 256);
+		*b = xrealloc(*b, *cap);
+	}
+	memcpy(*b + *len, s, n);
+	*len += n;
+}
+
+int
+erk_next(struct erk *e)
+{
+	struct erk_slot *sl;
+	char msg[128];
+	size_t i;
+
+	if (!e->opened)
+		return 0;
+	for (;;) {
+		e->cur++;
+		if (!fill_window(e)) {
+			/* comments and blank lines after the last record */
+			rec_put(&e->out, e->pend, e->pendlen);
+			e->pendlen = 0;
+			return 0;
+		}
+		sl = &e->ring[(size_t)e->cur % e->nslot];
+		e->cr = &sl->r;
+		if (sl->prelen > 0) {
+			rec_put(&e->out, sl->pre, sl->prelen);
+			sl->prelen = 0;
 		}
 		e->nrec++;
 		e->failed = 0;
 		for (i = 0; i < e->nout; i++)
 			e->cells[i].kind = CELL_EMPTY;
-		if (k == REC_ERROR) {
-			bad_record(e, e->in.err);
+		if (sl->kind == REC_ERROR) {
+			bad_record(e, e->cr->err);
 			continue;
 		}
-		if (e->in.nf != e->nnames) {
+		if (e->cr->nf != e->nnames) {
 			snprintf(msg, sizeof(msg), "%zu field%s, but %s %zu",
-			    e->in.nf, e->in.nf == 1 ? "" : "s", e->have_names ?
-			    "--names gives" : "the header has", e->nnames);
+			    e->cr->nf, e->cr->nf == 1 ? "" : "s",
+			    e->have_names ? "--names gives" : "the header has",
+			    e->nnames);
 			bad_record(e, msg);
 			continue;
 		}
@@ -666,10 +746,13 @@ bad_record(struct erk *e, const char *why)
 	snprintf(e->msg, sizeof(e->msg), "%s", why);
 	if (!e->keep_going) {
 		rec_flush(&e->out);
-		die("line %ld: %s", e->in.line, why);
+		die("line %ld: %s", e->cr->line, why);
 	}
 	e->nbad++;
-	write_record(e, 1);
+	if (e->readonly)
+		warnx("line %ld: %s (skipped)", e->cr->line, why);
+	else
+		write_record(e, 1);
 }
 
 int
@@ -678,43 +761,102 @@ erk_have(const struct erk_param *p)
 	return p->col >= 0 || p->optset;
 }
 
+/*
+ * Quantity p of record r in canonical units, checked against p's flags.
+ * Returns 0, or -1 with the reason in msg.
+ */
+static int
+parse_param(const struct rec_reader *r, const struct erk_param *p, double *x,
+    char *msg, size_t size)
+{
+	const struct rec_field *f = &r->f[p->col];
+	const char *why = NULL;
+	char q[96];
+	int k;
+
+	k = num_parse(f->v, f->vlen, x);
+	if (k == NUM_EMPTY) {
+		snprintf(msg, size, "missing value");
+		return -1;
+	}
+	if (k == NUM_OK) {
+		*x *= p->scale;
+		if (!(p->flags & PAR_NONFINITE) && !isfinite(*x))
+			why = "not a finite number";
+		else if ((p->flags & PAR_POSITIVE) && !(*x > 0))
+			why = "must be > 0";
+		else if ((p->flags & PAR_NONNEG) && !(*x >= 0))
+			why = "must be >= 0";
+		else
+			return 0;
+	} else
+		why = k == NUM_RANGE ? "out of range" : "not a number";
+	erk_quote(q, sizeof(q), f->v, f->vlen);
+	snprintf(msg, size, "%s: %s", why, q);
+	return -1;
+}
+
 double
 erk_get(struct erk *e, struct erk_param *p)
 {
-	const struct rec_field *f;
-	char q[96];
+	char msg[160];
 	double x;
-	int r;
 
 	if (e->failed)
 		return NAN;
 	if (p->col < 0)
 		return p->value;
-	f = &e->in.f[p->col];
-	r = num_parse(f->v, f->vlen, &x);
-	if (r != NUM_OK) {
-		erk_quote(q, sizeof(q), f->v, f->vlen);
-		if (r == NUM_EMPTY)
-			erk_fail(e, p, "missing value");
-		else
-			erk_fail(e, p, "%s: %s", r == NUM_RANGE ?
-			    "out of range" : "not a number", q);
-		return NAN;
-	}
-	x *= p->scale;
-	if (!(p->flags & PAR_NONFINITE) && !isfinite(x)) {
-		erk_quote(q, sizeof(q), f->v, f->vlen);
-		erk_fail(e, p, "not a finite number: %s", q);
-		return NAN;
-	}
-	if (((p->flags & PAR_POSITIVE) && !(x > 0)) ||
-	    ((p->flags & PAR_NONNEG) && !(x >= 0))) {
-		erk_quote(q, sizeof(q), f->v, f->vlen);
-		erk_fail(e, p, "must be %s: %s",
-		    p->flags & PAR_POSITIVE ? "> 0" : ">= 0", q);
+	if (parse_param(e->cr, p, &x, msg, sizeof(msg)) != 0) {
+		erk_fail(e, p, "%s", msg);
 		return NAN;
 	}
 	return x;
+}
+
+int
+erk_get_rel(struct erk *e, struct erk_param *p, int j, double *x)
+{
+	const struct erk_slot *sl;
+	char msg[160];
+	long n = e->cur + j;
+
+	if (j < -e->win || j > e->win || n < 0 || n >= e->head)
+		return -1;
+	if (p->col < 0) {
+		*x = p->value;
+		return 0;
+	}
+	sl = &e->ring[(size_t)n % e->nslot];
+	if (sl->kind != REC_DATA || sl->r.nf != e->nnames)
+		return -1;
+	return parse_param(&sl->r, p, x, msg, sizeof(msg));
+}
+
+double
+erk_velocity(struct erk *e, struct erk_param *tp, struct erk_param *xp,
+    int w)
+{
+	double t[2 * 64 + 1], x[2 * 64 + 1], v;
+	size_t n = 0;
+	int j;
+
+	if (w < 1 || w > e->win || w > 64)
+		die("internal error: velocity window %d outside the record "
+		    "window %d", w, e->win);
+	t[0] = erk_get(e, tp);	/* the current record's own errors first */
+	x[0] = erk_get(e, xp);
+	if (e->failed)
+		return NAN;
+	for (j = -w; j <= w; j++)
+		if (erk_get_rel(e, tp, j, &t[n]) == 0 &&
+		    erk_get_rel(e, xp, j, &x[n]) == 0)
+			n++;
+	v = deriv_slope(t, x, n);
+	if (isnan(v))
+		erk_fail(e, NULL, "cannot derive a velocity: %zu good "
+		    "sample%s within %d record%s (or equal times)", n,
+		    n == 1 ? "" : "s", w, w == 1 ? "" : "s");
+	return v;
 }
 
 void
@@ -738,6 +880,13 @@ int
 erk_failed(const struct erk *e)
 {
 	return e->failed;
+}
+
+/* the input line where the current record starts */
+long
+erk_line(const struct erk *e)
+{
+	return e->cr->line;
 }
 
 void
@@ -778,7 +927,7 @@ put_cell(struct erk *e, const struct erk_cell *c)
 static void
 write_record(struct erk *e, int asis)
 {
-	const struct rec_reader *r = &e->in;
+	const struct rec_reader *r = e->cr;
 	size_t i;
 	int same = same_format(e), plain = !asis;
 
@@ -858,11 +1007,14 @@ erk_emit(struct erk *e)
 	if (e->failed) {
 		if (!e->keep_going) {
 			rec_flush(&e->out);
-			die("line %ld, %s", e->in.line, e->msg);
+			die("line %ld, %s", e->cr->line, e->msg);
 		}
 		e->nbad++;
+		if (e->readonly)
+			warnx("line %ld, %s (skipped)", e->cr->line, e->msg);
 	}
-	write_record(e, 0);
+	if (!e->readonly)
+		write_record(e, 0);
 }
 
 int
@@ -877,6 +1029,16 @@ erk_close(struct erk *e)
 		    e->nbad == 1 ? "" : "s", e->nrec);
 	rec_reader_free(&e->in);
 	rec_writer_free(&e->out);
+	for (i = 0; i < e->nslot; i++) {
+		/* the slots hold only record buffers */
+		free(e->ring[i].r.raw);
+		free(e->ring[i].r.val);
+		free(e->ring[i].r.f);
+		free(e->ring[i].r.voff);
+		free(e->ring[i].pre);
+	}
+	free(e->ring);
+	free(e->pend);
 	for (i = 0; i < e->nnames; i++)
 		free(e->names[i]);
 	free(e->names);

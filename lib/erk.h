@@ -71,6 +71,15 @@ struct erk_spec {
 
 enum { CELL_EMPTY, CELL_NUM, CELL_STR };
 
+/* a record kept for windowed access, with the lines that came before it */
+struct erk_slot {
+	struct rec_reader r;	/* only its record buffers are used */
+	int kind;		/* REC_DATA or REC_ERROR */
+	char *pre;		/* comment and blank lines before it, each
+				   with its '\n' */
+	size_t prelen, precap;
+};
+
 struct erk_cell {
 	int kind;
 	double x;
@@ -96,11 +105,21 @@ struct erk {
 	int *orepl;		/* input column a result replaces, or -1 */
 	int *irepl;		/* per input column: result replacing it, or -1 */
 	struct erk_cell *cells;
-	int opened;		/* header seen and written */
+	int readonly;		/* set before erk_open: echo nothing */
+	int opened;		/* header seen (and written) */
 	int held;		/* kind of a record read ahead, or 0 */
 	long nbad, nrec;
 	int failed;		/* the current record is bad */
 	char msg[512];		/* why */
+	struct rec_reader *cr;	/* the current record */
+	struct erk_slot *ring;	/* the window: records cur-win..cur+win */
+	size_t nslot;
+	int win;
+	long cur, head;		/* current record, next to be read (counts
+				   of data records) */
+	int eof;
+	char *pend;		/* lines waiting for the next record */
+	size_t pendlen, pendcap;
 	int argi;		/* first operand after the options */
 };
 
@@ -116,6 +135,7 @@ int	erk_have(const struct erk_param *);
 void	erk_fail(struct erk *, const struct erk_param *, const char *, ...)
 	    __attribute__((format(printf, 3, 4)));
 int	erk_failed(const struct erk *);
+long	erk_line(const struct erk *);
 void	erk_num(struct erk *, size_t, double);
 void	erk_num_or_empty(struct erk *, size_t, double);
 void	erk_row(struct erk *);
@@ -124,5 +144,29 @@ void	erk_str(struct erk *, size_t, const char *);
 void	erk_emit(struct erk *);
 int	erk_close(struct erk *);
 void	erk_quote(char *, size_t, const char *, size_t);
+
+/*
+ * Reading only (erfit, erident, erdamp --loops): set e.readonly before
+ * erk_open; nothing of the input is echoed, erk_columns is not called, and
+ * a bad record stops the program (or, with -k, is counted and skipped).
+ *
+ * Windows of records (velocity from t and x): erk_window(&e, k) before
+ * erk_open makes erk_next deliver a record only once the k after it are
+ * read; erk_get_rel(&e, p, j, &x) reads quantity p of the record j places
+ * away (-k <= j <= k, 0 is the current one) and returns 0, or -1 when there
+ * is no such record (start or end of the data) or its value is bad (that
+ * record reports its own error in its turn).  Comments and blank lines keep
+ * their places in the output.
+ */
+void	erk_window(struct erk *, int k);
+int	erk_get_rel(struct erk *, struct erk_param *, int j, double *x);
+/*
+ * dx/dt at the current record from quantities t and x of the records
+ * within w places of it (w >= 1; deriv_slope over the window, truncated at
+ * the ends of the data).  Needs erk_window(&e, w).  NAN (and the record
+ * marked bad) when fewer than two samples or equal times.
+ */
+double	erk_velocity(struct erk *, struct erk_param *t, struct erk_param *x,
+	    int w);
 
 #endif

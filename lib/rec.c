@@ -321,6 +321,23 @@ split_tsv(struct rec_reader *r)
 	return REC_DATA;
 }
 
+/* Exchange the current records of two readers (buffers and all). */
+void
+rec_swap(struct rec_reader *a, struct rec_reader *b)
+{
+	struct rec_reader t;
+
+	t = *a;
+	a->raw = b->raw, a->rawlen = b->rawlen, a->rawcap = b->rawcap;
+	a->val = b->val, a->vallen = b->vallen, a->valcap = b->valcap;
+	a->f = b->f, a->nf = b->nf, a->fcap = b->fcap, a->voff = b->voff;
+	a->line = b->line, a->err = b->err;
+	b->raw = t.raw, b->rawlen = t.rawlen, b->rawcap = t.rawcap;
+	b->val = t.val, b->vallen = t.vallen, b->valcap = t.valcap;
+	b->f = t.f, b->nf = t.nf, b->fcap = t.fcap, b->voff = t.voff;
+	b->line = t.line, b->err = t.err;
+}
+
 void
 rec_writer_init(struct rec_writer *w, int fd, int fmt, char delim)
 {

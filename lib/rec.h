@@ -56,6 +56,7 @@ struct rec_writer {
 void	rec_reader_init(struct rec_reader *, int fd, int fmt, char delim);
 void	rec_reader_free(struct rec_reader *);
 int	rec_read(struct rec_reader *);
+void	rec_swap(struct rec_reader *, struct rec_reader *);
 
 void	rec_writer_init(struct rec_writer *, int fd, int fmt, char delim);
 void	rec_writer_free(struct rec_writer *);
