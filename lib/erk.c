@@ -687,6 +687,8 @@ fill_window(struct erk *e)
 static void
 bytes_append(char **b, size_t *len, size_t *cap, const char *s, size_t n)
 {
+	if (n == 0)
+		return;	/* s may be NULL then */
 	if (*len + n > *cap) {
 		*cap = grow(*cap, *len + n, 256);
 		*b = xrealloc(*b, *cap);

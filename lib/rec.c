@@ -368,6 +368,8 @@ wreserve(struct rec_writer *w, size_t n)
 void
 rec_put(struct rec_writer *w, const char *s, size_t n)
 {
+	if (n == 0)
+		return;	/* s may be NULL then */
 	wreserve(w, n);
 	memcpy(w->b + w->len, s, n);
 	w->len += n;
