@@ -486,6 +486,46 @@ erk_window(struct erk *e, int k)
 }
 
 /*
+ * No input at all (a grid of model values, a generated motion): only the
+ * writer, in CSV or what --otsv/--ocsv says; then erk_columns and erk_row.
+ */
+void
+erk_no_input(struct erk *e)
+{
+	size_t i;
+
+	for (i = 0; i < e->spec->npar; i++)
+		if (e->spec->par[i].optset &&
+		    !(e->spec->par[i].flags & PAR_USED))
+			erk_usage("--%s is not used in this mode",
+			    e->spec->par[i].name);
+	current = e;
+	die_hook = flush_current;
+	rec_write_failed = write_failed;
+	rec_reader_init(&e->in, STDIN_FILENO, REC_CSV, ',');
+	rec_writer_init(&e->out, STDOUT_FILENO, e->ofmt ? e->ofmt : REC_CSV,
+	    e->ofmt == REC_TSV ? '\t' : ',');
+	e->out.prec = e->prec;
+	e->nslot = 0;
+	e->ring = NULL;
+	e->cr = &e->in;
+	e->nopass = 1;
+	e->opened = 1;
+}
+
+/* The text of quantity p's column in the current record (labels, groups). */
+const char *
+erk_text(const struct erk *e, const struct erk_param *p, size_t *len)
+{
+	if (p->col < 0 || e->cr->nf != e->nnames) {
+		*len = 0;
+		return "";
+	}
+	*len = e->cr->f[p->col].vlen;
+	return e->cr->f[p->col].v;
+}
+
+/*
  * The result columns, appended after the input's (a NULL name: a column
  * left out in this run, whose cells are ignored), and the header line.
  */
@@ -494,11 +534,15 @@ erk_columns(struct erk *e, const char *const *outnames, size_t nout)
 {
 	size_t i, j;
 
-	e->nout = nout + (e->keep_going ? 1 : 0);
+	int status = e->keep_going && !e->readonly;
+
+	if (e->readonly)	/* rows made after reading (summaries) */
+		e->nopass = 1;
+	e->nout = nout + (status ? 1 : 0);
 	e->onames = xmalloc((e->nout + 1) * sizeof(*e->onames));
 	for (i = 0; i < nout; i++)
 		e->onames[i] = outnames[i];
-	if (e->keep_going)
+	if (status)
 		e->onames[nout] = "status";
 	e->cells = xmalloc((e->nout + 1) * sizeof(*e->cells));
 	e->orepl = xmalloc((e->nout + 1) * sizeof(*e->orepl));
@@ -983,7 +1027,7 @@ erk_row(struct erk *e)
 
 	int first = 1;
 
-	if (e->keep_going && !e->failed)
+	if (e->keep_going && !e->readonly && !e->failed)
 		erk_str(e, e->nout - 1, "ok");
 	for (i = 0; i < e->nout; i++) {
 		if (e->onames[i] == NULL)

@@ -129,6 +129,8 @@ void	erk_usage(const char *, ...) __attribute__((noreturn,
 double	erk_parse_option_number(const char *opt, const char *arg);
 int	erk_open(struct erk *);
 void	erk_columns(struct erk *, const char *const *outnames, size_t nout);
+void	erk_no_input(struct erk *);
+const char *erk_text(const struct erk *, const struct erk_param *, size_t *);
 int	erk_next(struct erk *);
 double	erk_get(struct erk *, struct erk_param *);
 int	erk_have(const struct erk_param *);
@@ -147,8 +149,12 @@ void	erk_quote(char *, size_t, const char *, size_t);
 
 /*
  * Reading only (erfit, erident, erdamp --loops): set e.readonly before
- * erk_open; nothing of the input is echoed, erk_columns is not called, and
- * a bad record stops the program (or, with -k, is counted and skipped).
+ * erk_open; nothing of the input is echoed, and a bad record stops the
+ * program (or, with -k, is warned about, counted and skipped).  Rows of
+ * results made while or after reading (summaries, one row per cycle) go out
+ * with erk_columns (called once, when the first row is due) and erk_row.
+ * erk_no_input instead of erk_open: no input at all (grids, generators).
+ * erk_text: the raw text of a quantity's column (group labels).
  *
  * Windows of records (velocity from t and x): erk_window(&e, k) before
  * erk_open makes erk_next deliver a record only once the k after it are
