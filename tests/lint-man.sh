@@ -43,4 +43,4 @@ if [ $fail -gt 0 ]; then
 	echo "man pages: $pass passed, $fail failed"
 	exit 1
 fi
-echo "man pages: $pass checked"
+echo "man pages: $pass passed, 0 failed"
