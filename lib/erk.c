@@ -56,6 +56,7 @@ static const char common_help[] =
 "  -h, --help            show this help;  --version  show the version\n";
 
 static struct erk *current;	/* for the exit paths' flush */
+static volatile sig_atomic_t stop_signal;	/* a SIGTERM etc. to obey */
 /* option tables: static, so the exit paths inside getopt's loop leak nothing */
 #define MAXOPTS 128
 static struct option optbuf[MAXOPTS];
@@ -74,6 +75,9 @@ static void	write_header(struct erk *);
 static void	write_record(struct erk *, int);
 static void	bad_record(struct erk *, const char *);
 static int	same_format(const struct erk *);
+static void	on_stop(int);
+static void	catch_stops(int);
+static void	obey_stop(struct erk *);
 static int	fill_window(struct erk *);
 static void	bytes_append(char **, size_t *, size_t *, const char *,
 		    size_t);
@@ -446,6 +450,49 @@ same_format(const struct erk *e)
 }
 
 /*
+ * A record filter stopped by SIGTERM, SIGINT or SIGHUP finishes writing
+ * the records it has made and ends at a record boundary, so a reader
+ * downstream never sees half a record; then it dies of the same signal.
+ */
+static void
+on_stop(int sig)
+{
+	stop_signal = sig;
+}
+
+static void
+catch_stops(int on)
+{
+	static const int sigs[] = { SIGTERM, SIGINT, SIGHUP };
+	struct sigaction sa, old;
+	size_t i;
+
+	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++) {
+		memset(&sa, 0, sizeof(sa));
+		sigemptyset(&sa.sa_mask);
+		sa.sa_handler = on ? on_stop : SIG_DFL;
+		sa.sa_flags = SA_RESTART;
+		if (sigaction(sigs[i], NULL, &old) == 0 &&
+		    old.sa_handler == SIG_IGN)
+			continue;	/* nohup and the like: leave it */
+		sigaction(sigs[i], &sa, NULL);
+	}
+}
+
+static void
+obey_stop(struct erk *e)
+{
+	int sig = stop_signal;
+
+	if (sig == 0)
+		return;
+	rec_flush(&e->out);
+	catch_stops(0);
+	raise(sig);
+	_exit(128 + sig);
+}
+
+/*
  * Read up to the header and find each quantity's column.  Returns 0 on
  * empty input (then there is nothing to write, not even a header).
  */
@@ -471,6 +518,8 @@ erk_open(struct erk *e)
 	memset(e->ring, 0, e->nslot * sizeof(*e->ring));
 	e->cur = -1;
 	e->cr = &e->in;
+	if (!e->readonly)
+		catch_stops(1);
 	if (!read_header(e))
 		return 0;
 	resolve(e);
@@ -751,11 +800,15 @@ erk_next(struct erk *e)
 	if (!e->opened)
 		return 0;
 	for (;;) {
+		obey_stop(e);
 		e->cur++;
 		if (!fill_window(e)) {
 			/* comments and blank lines after the last record */
 			rec_put(&e->out, e->pend, e->pendlen);
 			e->pendlen = 0;
+			rec_flush(&e->out);
+			obey_stop(e);
+			catch_stops(0);	/* what follows may take long */
 			return 0;
 		}
 		sl = &e->ring[(size_t)e->cur % e->nslot];
