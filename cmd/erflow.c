@@ -80,12 +80,13 @@ static void	put_state(struct erk *, const struct slit *, double,
 		    const struct slit_state *, double);
 static void	put_profile(struct erk *, const struct slit *,
 		    const struct slit_state *);
-static void	solve_fail(struct erk *, int, int, const struct slit_state *);
+static void	solve_fail(struct erk *, int, int, const struct slit_state *,
+		    double);
 
 static const struct erk_spec spec = {
 	"erflow",
 	"usage: erflow [options] < records\n"
-	"       erflow --solve tau_y|Q|eta [options] < records\n"
+	"       erflow --solve dpdx|tau_y|Q|eta [options] < records\n"
 	"       erflow --dimensionless [options] < records\n"
 	"       erflow --profile N [options] < records",
 	"Steady flow of a Bingham material (yield stress tau_y, viscosity eta)"
@@ -164,8 +165,6 @@ main(int argc, char **argv)
 		erk_usage("unexpected argument '%s'", argv[e.argi]);
 	use_params();
 	outnames[O_X] = unknowns[solve];
-	if (profile)
-		e.nopass = 1;
 	if (!erk_open(&e))
 		return erk_close(&e);
 	if (!erk_have(&par[P_L]))
@@ -177,6 +176,8 @@ main(int argc, char **argv)
 	else
 		erk_columns(&e, outnames, NOUT);
 	while (erk_next(&e)) {
+		if (profile && e.nrec > 1)
+			erk_blank(&e);	/* a gnuplot block per record */
 		if (dimensionless)
 			dimless_record(&e);
 		else
@@ -255,7 +256,7 @@ slit_record(struct erk *e, int *warned)
 		break;
 	}
 	if (r != SLIT_OK) {
-		solve_fail(e, solve, r, &st);
+		solve_fail(e, solve, r, &st, x);
 		return;
 	}
 	if (profile)
@@ -266,7 +267,8 @@ slit_record(struct erk *e, int *warned)
 
 /* Why an inverse has no answer, in the terms of the record. */
 static void
-solve_fail(struct erk *e, int what, int r, const struct slit_state *st)
+solve_fail(struct erk *e, int what, int r, const struct slit_state *st,
+    double least)
 {
 	const char *u = unknowns[what];
 
@@ -280,8 +282,14 @@ solve_fail(struct erk *e, int what, int r, const struct slit_state *st)
 		    "flow", u);
 		break;
 	case SLIT_ENOTUNIQUE:
-		erk_fail(e, NULL, "%s is not determined: dpdx does not depend "
-		    "on it in this flow (%s)", u, slit_type_name(st->type));
+		if (what == S_TAU_Y && isfinite(least))
+			erk_fail(e, NULL, "%s is not determined: dpdx does not "
+			    "depend on it in this flow (%s); any %s >= %.6g "
+			    "fits", u, slit_type_name(st->type), u, least);
+		else
+			erk_fail(e, NULL, "%s is not determined: dpdx does not "
+			    "depend on it in this flow (%s)", u,
+			    slit_type_name(st->type));
 		break;
 	default:
 		erk_fail(e, NULL, "%s", slit_strerror(r));
@@ -315,15 +323,13 @@ put_state(struct erk *e, const struct slit *s, double Q,
 	erk_num_or_empty(e, O_TWH, st->tau_wh);
 }
 
-/* N + 1 points across the gap, a block per record. */
+/* N + 1 points across the gap, each after the record's own fields. */
 static void
 put_profile(struct erk *e, const struct slit *s, const struct slit_state *st)
 {
 	double y, u, tau, gamma;
 	long i;
 
-	if (e->nrec > 1)
-		erk_blank(e);
 	for (i = 0; i <= profile; i++) {
 		/* the last point exactly on the wall, not i * (h / N) */
 		y = i == profile ? s->h : s->h * ((double)i / (double)profile);
@@ -332,6 +338,6 @@ put_profile(struct erk *e, const struct slit *s, const struct slit_state *st)
 		erk_num(e, F_U, u);
 		erk_num_or_empty(e, F_TAU, tau);
 		erk_num_or_empty(e, F_GAMMA, gamma);
-		erk_row(e);
+		erk_record_row(e);
 	}
 }

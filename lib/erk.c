@@ -801,6 +801,7 @@ erk_next(struct erk *e)
 		return 0;
 	for (;;) {
 		obey_stop(e);
+		e->rowsout = 0;
 		e->cur++;
 		if (!fill_window(e)) {
 			/* comments and blank lines after the last record */
@@ -967,6 +968,7 @@ erk_fail(struct erk *e, const struct erk_param *p, const char *fmt, ...)
 	if (e->failed)
 		return;	/* the first reason is the one to fix */
 	e->failed = 1;
+	e->failcol = p != NULL;
 	if (p)
 		n = snprintf(e->msg, sizeof(e->msg), "column %s: ",
 		    p->colname);
@@ -1093,6 +1095,17 @@ erk_row(struct erk *e)
 	rec_eol(&e->out);
 }
 
+/*
+ * The current record with the results set so far, as one of several rows
+ * it makes (erflow --profile): the input fields are repeated on each.
+ */
+void
+erk_record_row(struct erk *e)
+{
+	write_record(e, 0);
+	e->rowsout = 1;
+}
+
 /* A blank line: gnuplot's block separator. */
 void
 erk_blank(struct erk *e)
@@ -1106,12 +1119,15 @@ erk_emit(struct erk *e)
 	if (e->failed) {
 		if (!e->keep_going) {
 			rec_flush(&e->out);
-			die("line %ld, %s", e->cr->line, e->msg);
+			die("line %ld%s %s", e->cr->line, e->failcol ? "," : ":",
+			    e->msg);
 		}
 		e->nbad++;
 		if (e->readonly)
-			warnx("line %ld, %s (skipped)", e->cr->line, e->msg);
-	}
+			warnx("line %ld%s %s (skipped)", e->cr->line,
+			    e->failcol ? "," : ":", e->msg);
+	} else if (e->rowsout)
+		return;	/* its rows went out with erk_record_row */
 	if (!e->readonly)
 		write_record(e, 0);
 }

@@ -110,6 +110,8 @@ struct erk {
 	int held;		/* kind of a record read ahead, or 0 */
 	long nbad, nrec;
 	int failed;		/* the current record is bad */
+	int failcol;		/* ... and msg names a column */
+	int rowsout;		/* its rows went out by erk_record_row */
 	char msg[512];		/* why */
 	struct rec_reader *cr;	/* the current record */
 	struct erk_slot *ring;	/* the window: records cur-win..cur+win */
@@ -141,6 +143,7 @@ long	erk_line(const struct erk *);
 void	erk_num(struct erk *, size_t, double);
 void	erk_num_or_empty(struct erk *, size_t, double);
 void	erk_row(struct erk *);
+void	erk_record_row(struct erk *);
 void	erk_blank(struct erk *);
 void	erk_str(struct erk *, size_t, const char *);
 void	erk_emit(struct erk *);
