@@ -1,23 +1,644 @@
 /*
- * erident: identify material and device parameters.
- * Not written yet: it handles the common options and says so.
+ * erident: identify material and device parameters (PHYSICS.md section
+ * 6).  Three modes, the first operand:
+ *   duct       tau_y and eta from windows of U, Q, p' records (Appendix
+ *              B.3), by the exact solution or the dissertation's (B.36)
+ *   rheometer  Bingham fits of flow curves per group and field, or the
+ *              power law tau_y = alpha E^beta per group
+ *   device     f = fy sgn(v) + c v + f_offset per field (Stanway)
+ * Reads records, writes rows of results (readonly mode of erk.h).
  */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "erk.h"
+#include "ident.h"
 #include "util.h"
 
-static const struct erk_spec spec = {
-	"erident", "usage: erident [options] < records",
-	"erident: identify material and device parameters (not implemented yet).", NULL, NULL, 0, NULL, NULL, NULL
+static int	opt_duct(int, const char *);
+static int	opt_rheo(int, const char *);
+static int	opt_device(int, const char *);
+static long	parse_count(const char *, const char *);
+static void	modes_help(void);
+static int	run_duct(int, char **);
+static void	duct_window(struct erk *, size_t);
+static int	run_rheometer(int, char **);
+static int	run_device(int, char **);
+static size_t	find_group(const char *, size_t);
+static size_t	find_field(size_t, double);
+static void	free_groups(void);
+static void	rheo_rows(struct erk *);
+static void	put_count(struct erk *, size_t, long);
+
+enum { OPT_WINDOW = 512, OPT_STEP, OPT_METHOD, OPT_RATE_MIN, OPT_RATE_MAX,
+	OPT_YIELD, OPT_POWER, OPT_BY, OPT_DEADBAND };
+
+static const char modes_usage[] =
+"usage: erident duct [options] < records\n"
+"       erident rheometer [options] < records\n"
+"       erident device [options] < records\n"
+"       erident MODE --help";
+
+/* ---- duct ---- */
+
+enum { D_U, D_Q, D_DPDX, D_H, D_B, D_T, ND };
+static struct erk_param dpar[ND] = {
+	PARAM("U", DIM_VELOCITY, PAR_USED | PAR_REQUIRED, 0,
+	    "speed of the sliding wall"),
+	PARAM("Q", DIM_FLOW, PAR_USED | PAR_REQUIRED, 0, "flow rate"),
+	PARAM("dpdx", DIM_PGRAD, PAR_USED | PAR_REQUIRED, 0,
+	    "measured pressure gradient -dp/dx"),
+	PARAM("h", DIM_LENGTH, PAR_USED | PAR_REQUIRED | PAR_POSITIVE, 0,
+	    "gap"),
+	PARAM("b", DIM_LENGTH, PAR_USED | PAR_REQUIRED | PAR_POSITIVE, 0,
+	    "width"),
+	PARAM("t", DIM_TIME, PAR_USED | PAR_NOOPTION, 0,
+	    "time (optional: gives t_first, t_last)"),
 };
+
+enum { DO_IF, DO_IL, DO_TF, DO_TL, DO_TAU, DO_ETA, DO_SETAU, DO_SEETA,
+	DO_RMS, DO_N, DO_STATUS, NDO };
+static const char *dnames[NDO] = {
+	"i_first", "i_last", "t_first", "t_last", "tau_y", "eta",
+	"se_tau_y", "se_eta", "rms", "n", "status"
+};
+
+static long window = 20, step;
+static int method = DUCT_EXACT;
+
+static const struct option dopts[] = {
+	{ "window", required_argument, NULL, OPT_WINDOW },
+	{ "step", required_argument, NULL, OPT_STEP },
+	{ "method", required_argument, NULL, OPT_METHOD },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct erk_spec dspec = {
+	"erident",
+	"usage: erident duct [--window M] [--step S] [--method exact|gavin] "
+	"[options]\n       < records",
+	"The yield stress tau_y and plastic viscosity eta of the fluid in a "
+	"slit\n(gap h, width b, one wall sliding at U) from records of U, Q "
+	"and the\npressure gradient dpdx, M records at a time: one row per "
+	"window with the\nestimates, their standard errors, the rms residual "
+	"(Pa/m) and a status\n(ok, no-flow, one-rate, yield-hidden, no-fit).",
+	"  --window M            records per window (default 20)\n"
+	"  --step S              records from one window to the next "
+	"(default M:\n"
+	"                        blocks; 1: sliding)\n"
+	"  --method exact|gavin  exact (default): p' against the exact "
+	"solution, by\n"
+	"                        Gauss-Newton from a linear start; gavin: "
+	"the\n"
+	"                        dissertation's residual (B.36) by "
+	"Nelder-Mead\n",
+	dpar, ND, dopts, NULL, opt_duct
+};
+
+/* the current window: at most M records */
+static struct duct_rec *wrec;
+static long *wnum;
+static double *wt;
+static size_t wlen;
+static long wskip;	/* records to pass over before the next window */
+static int have_t;
+
+/* ---- rheometer ---- */
+
+enum { R_E, R_RATE, R_STRESS, R_GROUP, NR };
+static struct erk_param rpar[NR] = {
+	PARAM("E", DIM_FIELD, PAR_USED | PAR_REQUIRED, 0, "field"),
+	PARAM("rate", DIM_RATE, PAR_USED | PAR_REQUIRED, 0, "shear rate"),
+	PARAM("stress", DIM_PRESSURE, PAR_USED | PAR_REQUIRED, 0,
+	    "shear stress"),
+	PARAM("group", DIM_ONE, PAR_NOOPTION, 0,
+	    "the column named by --by (text)"),
+};
+
+enum { RO_G, RO_E, RO_TAU, RO_ETA, RO_R2, RO_N, RO_STATUS, NRO };
+static const char *rnames[NRO] = {
+	NULL, "E", "tau_y", "eta", "r2", "n", "status"
+};
+enum { PO_G, PO_ALPHA, PO_BETA, PO_SEA, PO_SEB, PO_R2, PO_N, PO_STATUS,
+	NPO };
+static const char *pnames[NPO] = {
+	NULL, "alpha", "beta", "se_alpha", "se_beta", "r2", "n", "status"
+};
+
+static double rate_min = 0, rate_max = INFINITY;
+static int yield_mean, power_law;
+static const char *bycol;
+
+static const struct option ropts[] = {
+	{ "rate-min", required_argument, NULL, OPT_RATE_MIN },
+	{ "rate-max", required_argument, NULL, OPT_RATE_MAX },
+	{ "yield", required_argument, NULL, OPT_YIELD },
+	{ "power-law", no_argument, NULL, OPT_POWER },
+	{ "by", required_argument, NULL, OPT_BY },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct erk_spec rspec = {
+	"erident",
+	"usage: erident rheometer [--by COL] [--rate-min G] [--rate-max G]\n"
+	"       [--yield fit|mean] [--power-law] [options] < records",
+	"Bingham parameters of rheometer flow curves (columns E, rate, "
+	"stress):\none row per group and field with tau_y, eta, r2 and the "
+	"number of\nrecords used; with --power-law one row per group with "
+	"tau_y = alpha E^beta\nfitted by nonlinear least squares over the "
+	"non-zero fields.",
+	"  --by COL              group the records by the text of column COL "
+	"(a\n"
+	"                        sample), as well as by field\n"
+	"  --rate-min G, --rate-max G\n"
+	"                        use the records with G_min <= |rate| <= "
+	"G_max (1/s;\n"
+	"                        default all but rate = 0)\n"
+	"  --yield fit|mean      fit (default): the Bingham line stress = "
+	"tau_y +\n"
+	"                        eta rate; mean: tau_y is the mean stress "
+	"over the\n"
+	"                        range (the dissertation's definition)\n"
+	"  --power-law           one row per group: alpha, beta of tau_y = "
+	"alpha E^beta\n",
+	rpar, NR, ropts, NULL, opt_rheo
+};
+
+/* groups (by label) and their fields, in order of first appearance */
+struct field {
+	double E;
+	struct bingham_acc acc;
+	struct ident_lsq dev;
+	size_t next;		/* the group's next field, or 0 */
+};
+struct group {
+	char *label;
+	size_t first, last;	/* fields (index + 1), 0: none */
+};
+static struct group *groups;
+static size_t ngroups;
+static struct field *fields;
+static size_t nfields;
+
+/* ---- device ---- */
+
+enum { V_V, V_F, V_E, NV };
+static struct erk_param vpar[NV] = {
+	PARAM("v", DIM_VELOCITY, PAR_USED | PAR_REQUIRED, 0, "velocity"),
+	PARAM("f", DIM_FORCE, PAR_USED | PAR_REQUIRED, 0, "force"),
+	PARAM("E", DIM_FIELD, PAR_USED, 0, "field or coil current "
+	    "(default 0: one fit)"),
+};
+
+enum { VO_E, VO_FY, VO_C, VO_OFF, VO_R2, VO_N, VO_STATUS, NVO };
+static const char *vnames[NVO] = {
+	"E", "fy", "c", "f_offset", "r2", "n", "status"
+};
+
+static double deadband;
+
+static const struct option vopts[] = {
+	{ "deadband", required_argument, NULL, OPT_DEADBAND },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct erk_spec vspec = {
+	"erident",
+	"usage: erident device [--deadband V] [options] < records",
+	"Stanway's parametric damper model f = fy sgn(v) + c v + f_offset "
+	"(Coulomb\nfriction plus viscous damping) by least squares, one row "
+	"per value of E\n(field or coil current) in order of first "
+	"appearance.",
+	"  --deadband V          leave out the records with |v| <= V (m/s; "
+	"default 0,\n"
+	"                        which leaves out only v = 0): the "
+	"pre-yield part of\n"
+	"                        the loop, which the model does not "
+	"describe\n",
+	vpar, NV, vopts, NULL, opt_device
+};
+
+static long
+parse_count(const char *name, const char *arg)
+{
+	char *end;
+	long v = strtol(arg, &end, 10);
+
+	if (*arg == '\0' || *end != '\0' || v < 1 || v > 100000000)
+		erk_usage("%s: a whole number from 1 to 1e8, not '%s'", name,
+		    arg);
+	return v;
+}
+
+static int
+opt_duct(int c, const char *arg)
+{
+	switch (c) {
+	case OPT_WINDOW:
+		window = parse_count("--window", arg);
+		return 0;
+	case OPT_STEP:
+		step = parse_count("--step", arg);
+		return 0;
+	case OPT_METHOD:
+		if (strcmp(arg, "exact") == 0)
+			method = DUCT_EXACT;
+		else if (strcmp(arg, "gavin") == 0)
+			method = DUCT_GAVIN;
+		else
+			erk_usage("--method: exact or gavin, not '%s'", arg);
+		return 0;
+	}
+	return -1;
+}
+
+static int
+opt_rheo(int c, const char *arg)
+{
+	switch (c) {
+	case OPT_RATE_MIN:
+	case OPT_RATE_MAX: {
+		const char *n = c == OPT_RATE_MIN ? "--rate-min" : "--rate-max";
+		double x = erk_parse_option_number(n, arg);
+
+		if (!(x >= 0))
+			erk_usage("%s: must be >= 0: '%s'", n, arg);
+		*(c == OPT_RATE_MIN ? &rate_min : &rate_max) = x;
+		return 0;
+	}
+	case OPT_YIELD:
+		if (strcmp(arg, "fit") == 0)
+			yield_mean = 0;
+		else if (strcmp(arg, "mean") == 0)
+			yield_mean = 1;
+		else
+			erk_usage("--yield: fit or mean, not '%s'", arg);
+		return 0;
+	case OPT_POWER:
+		power_law = 1;
+		return 0;
+	case OPT_BY:
+		if (*arg == '\0')
+			erk_usage("--by: a column name");
+		bycol = arg;
+		return 0;
+	}
+	return -1;
+}
+
+static int
+opt_device(int c, const char *arg)
+{
+	if (c == OPT_DEADBAND) {
+		deadband = erk_parse_option_number("--deadband", arg);
+		if (!(deadband >= 0) || !isfinite(deadband))
+			erk_usage("--deadband: a speed >= 0 (m/s), not '%s'",
+			    arg);
+		return 0;
+	}
+	return -1;
+}
+
+static void
+modes_help(void)
+{
+	printf("%s\n\nIdentify material and device parameters from records "
+	    "(Gavin 1994,\nappendix B.3 and chapter VI):\n"
+	    "  duct       tau_y and eta from windows of U, Q, dpdx records\n"
+	    "  rheometer  Bingham fits of flow curves per field; tau_y = "
+	    "alpha E^beta\n"
+	    "  device     Coulomb + viscous model f = fy sgn(v) + c v + "
+	    "f_offset per field\n"
+	    "\nEvery mode takes the common options of erkit(7): --csv, --tsv, "
+	    "-d,\n--ocsv, --otsv, --names, --map, --unit, -p/--precision,\n"
+	    "-k/--keep-going, --replace, -h/--help, --version.\n"
+	    "'erident MODE --help' lists the options of a mode.  See "
+	    "erident(1) and\nerkit(7).\n", modes_usage);
+}
 
 int
 main(int argc, char **argv)
 {
-	struct erk e;
+	progname = "erident";
+	if (argc >= 2 && strcmp(argv[1], "duct") == 0)
+		return run_duct(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "rheometer") == 0)
+		return run_rheometer(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "device") == 0)
+		return run_device(argc - 1, argv + 1);
+	if (argc >= 2 && (strcmp(argv[1], "-h") == 0 ||
+	    strcmp(argv[1], "--help") == 0)) {
+		modes_help();
+		if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout)) {
+			warnx("write error");
+			return 1;
+		}
+		return 0;
+	}
+	if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
+		printf("erident (erkit) %s\n", ERKIT_VERSION);
+		return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+	}
+	if (argc < 2)
+		erk_usage("a mode is needed: duct, rheometer or device");
+	erk_usage("unknown mode '%s': duct, rheometer or device", argv[1]);
+}
 
-	erk_init(&e, &spec, argc, argv);
-	warnx("not implemented yet");
-	return 1;
+/* a count or record number, whole, whatever -p says */
+static void
+put_count(struct erk *e, size_t col, long n)
+{
+	static char buf[NDO][24];
+
+	snprintf(buf[col % NDO], sizeof(buf[0]), "%ld", n);
+	erk_str(e, col, buf[col % NDO]);
+}
+
+/* ---- duct ---- */
+
+static int
+run_duct(int argc, char **argv)
+{
+	struct erk e;
+	struct duct_rec x;
+	long pending = 0;	/* records read since the last window */
+
+	erk_init(&e, &dspec, argc, argv);
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	if (step == 0)
+		step = window;
+	e.readonly = 1;
+	if (!erk_open(&e))
+		return erk_close(&e);
+	have_t = erk_have(&dpar[D_T]);
+	if (!have_t)
+		dnames[DO_TF] = dnames[DO_TL] = NULL;
+	erk_columns(&e, dnames, NDO);
+	wrec = xmalloc((size_t)window * sizeof(*wrec));
+	wnum = xmalloc((size_t)window * sizeof(*wnum));
+	wt = xmalloc((size_t)window * sizeof(*wt));
+	while (erk_next(&e)) {
+		x.U = erk_get(&e, &dpar[D_U]);
+		x.Q = erk_get(&e, &dpar[D_Q]);
+		x.dpdx = erk_get(&e, &dpar[D_DPDX]);
+		x.h = erk_get(&e, &dpar[D_H]);
+		x.b = erk_get(&e, &dpar[D_B]);
+		if (have_t)
+			wt[wlen] = erk_get(&e, &dpar[D_T]);
+		if (erk_failed(&e) || wskip > 0) {
+			if (!erk_failed(&e))
+				wskip--;
+			erk_emit(&e);	/* a bad one stops us, or is skipped */
+			continue;
+		}
+		wrec[wlen] = x;
+		wnum[wlen] = e.nrec;
+		wlen++;
+		pending++;
+		erk_emit(&e);
+		if (wlen == (size_t)window) {
+			duct_window(&e, wlen);
+			pending = 0;
+		}
+	}
+	/* the records no window has covered yet: a last, shorter one */
+	if (pending > 0 && wlen > 0)
+		duct_window(&e, wlen);
+	free(wrec);
+	free(wnum);
+	free(wt);
+	return erk_close(&e);
+}
+
+/* Fit the n records in the window, write its row, move on by --step. */
+static void
+duct_window(struct erk *e, size_t n)
+{
+	struct duct_fit f;
+	size_t k;
+
+	duct_fit(wrec, n, method, &f);
+	put_count(e, DO_IF, wnum[0]);
+	put_count(e, DO_IL, wnum[n - 1]);
+	if (have_t) {
+		erk_num(e, DO_TF, wt[0]);
+		erk_num(e, DO_TL, wt[n - 1]);
+	}
+	erk_num_or_empty(e, DO_TAU, f.tau_y);
+	erk_num_or_empty(e, DO_ETA, f.eta);
+	erk_num_or_empty(e, DO_SETAU, f.se_tau_y);
+	erk_num_or_empty(e, DO_SEETA, f.se_eta);
+	erk_num_or_empty(e, DO_RMS, f.rms);
+	put_count(e, DO_N, (long)f.nused);
+	erk_str(e, DO_STATUS, duct_status_name(f.status));
+	erk_row(e);
+	if ((size_t)step >= n) {
+		wskip = step - (long)n;
+		wlen = 0;
+		return;
+	}
+	k = (size_t)step;
+	memmove(wrec, wrec + k, (n - k) * sizeof(*wrec));
+	memmove(wnum, wnum + k, (n - k) * sizeof(*wnum));
+	memmove(wt, wt + k, (n - k) * sizeof(*wt));
+	wlen = n - k;
+}
+
+/* ---- groups and fields (rheometer, device) ---- */
+
+static size_t
+find_group(const char *s, size_t len)
+{
+	size_t i;
+
+	for (i = 0; i < ngroups; i++)
+		if (strlen(groups[i].label) == len &&
+		    memcmp(groups[i].label, s, len) == 0)
+			return i;
+	groups = xrealloc(groups, (ngroups + 1) * sizeof(*groups));
+	groups[ngroups].label = xmalloc(len + 1);
+	memcpy(groups[ngroups].label, s, len);
+	groups[ngroups].label[len] = '\0';
+	groups[ngroups].first = groups[ngroups].last = 0;
+	return ngroups++;
+}
+
+/* the field E of group g, made on first sight */
+static size_t
+find_field(size_t g, double E)
+{
+	size_t i;
+
+	for (i = groups[g].first; i != 0; i = fields[i - 1].next)
+		if (fields[i - 1].E == E)
+			return i - 1;
+	if ((nfields & (nfields - 1)) == 0)	/* doubling: 0, 1, 2, 4, ... */
+		fields = xrealloc(fields, (nfields ? 2 * nfields : 1) *
+		    sizeof(*fields));
+	memset(&fields[nfields], 0, sizeof(fields[nfields]));
+	fields[nfields].E = E;
+	bingham_init(&fields[nfields].acc, rate_min, rate_max);
+	ident_lsq_init(&fields[nfields].dev, 3);
+	if (groups[g].last)
+		fields[groups[g].last - 1].next = nfields + 1;
+	else
+		groups[g].first = nfields + 1;
+	groups[g].last = nfields + 1;
+	return nfields++;
+}
+
+static void
+free_groups(void)
+{
+	size_t i;
+
+	for (i = 0; i < ngroups; i++)
+		free(groups[i].label);
+	free(groups);
+	free(fields);
+}
+
+/* ---- rheometer ---- */
+
+static void
+rheo_rows(struct erk *e)
+{
+	struct bingham_fit b;
+	struct power_fit p;
+	double *E, *ty;
+	size_t g, i, n;
+	int r;
+
+	E = xmalloc((nfields + 1) * sizeof(*E));
+	ty = xmalloc((nfields + 1) * sizeof(*ty));
+	for (g = 0; g < ngroups; g++) {
+		n = 0;
+		for (i = groups[g].first; i != 0; i = fields[i - 1].next) {
+			struct field *fl = &fields[i - 1];
+
+			r = bingham_fit(&fl->acc, yield_mean, &b);
+			if (power_law) {
+				if (r == IDENT_OK) {
+					E[n] = fl->E;
+					ty[n++] = b.tau_y;
+				}
+				continue;
+			}
+			erk_str(e, RO_G, groups[g].label);
+			erk_num(e, RO_E, fl->E);
+			erk_num_or_empty(e, RO_TAU, b.tau_y);
+			erk_num_or_empty(e, RO_ETA, b.eta);
+			erk_num_or_empty(e, RO_R2, b.r2);
+			put_count(e, RO_N, b.n);
+			erk_str(e, RO_STATUS, r == IDENT_OK ? "ok" :
+			    ident_strerror(r));
+			erk_row(e);
+		}
+		if (!power_law)
+			continue;
+		r = power_law_fit(E, ty, n, &p);
+		erk_str(e, PO_G, groups[g].label);
+		erk_num_or_empty(e, PO_ALPHA, p.alpha);
+		erk_num_or_empty(e, PO_BETA, p.beta);
+		erk_num_or_empty(e, PO_SEA, p.se_alpha);
+		erk_num_or_empty(e, PO_SEB, p.se_beta);
+		erk_num_or_empty(e, PO_R2, p.r2);
+		put_count(e, PO_N, (long)p.n);
+		erk_str(e, PO_STATUS, r == IDENT_OK ? "ok" : ident_strerror(r));
+		erk_row(e);
+	}
+	free(E);
+	free(ty);
+}
+
+static int
+run_rheometer(int argc, char **argv)
+{
+	struct erk e;
+	const char *s;
+	double E, rate, stress;
+	size_t len, g;
+
+	erk_init(&e, &rspec, argc, argv);
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	if (rate_min > rate_max)
+		erk_usage("--rate-min %g is above --rate-max %g", rate_min,
+		    rate_max);
+	if (bycol) {
+		rpar[R_GROUP].colname = bycol;
+		rpar[R_GROUP].flags |= PAR_USED | PAR_REQUIRED;
+		rnames[RO_G] = pnames[PO_G] = bycol;
+	}
+	e.readonly = 1;
+	if (!erk_open(&e))
+		return erk_close(&e);
+	if (power_law)
+		erk_columns(&e, pnames, NPO);
+	else
+		erk_columns(&e, rnames, NRO);
+	while (erk_next(&e)) {
+		E = erk_get(&e, &rpar[R_E]);
+		rate = erk_get(&e, &rpar[R_RATE]);
+		stress = erk_get(&e, &rpar[R_STRESS]);
+		if (!erk_failed(&e)) {
+			s = erk_text(&e, &rpar[R_GROUP], &len);
+			g = find_group(s, len);
+			g = find_field(g, E);	/* may move fields */
+			bingham_add(&fields[g].acc, rate, stress);
+		}
+		erk_emit(&e);
+	}
+	rheo_rows(&e);
+	free_groups();
+	return erk_close(&e);
+}
+
+/* ---- device ---- */
+
+static int
+run_device(int argc, char **argv)
+{
+	struct erk e;
+	struct device_fit d;
+	double v, f, E;
+	size_t i;
+	int r;
+
+	erk_init(&e, &vspec, argc, argv);
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	e.readonly = 1;
+	if (!erk_open(&e))
+		return erk_close(&e);
+	erk_columns(&e, vnames, NVO);
+	find_group("", 0);
+	while (erk_next(&e)) {
+		v = erk_get(&e, &vpar[V_V]);
+		f = erk_get(&e, &vpar[V_F]);
+		E = erk_get(&e, &vpar[V_E]);
+		if (!erk_failed(&e)) {
+			i = find_field(0, E);
+			if (fabs(v) > deadband)
+				device_add(&fields[i].dev, v, f);
+		}
+		erk_emit(&e);
+	}
+	for (i = groups[0].first; i != 0; i = fields[i - 1].next) {
+		r = device_fit(&fields[i - 1].dev, &d);
+		erk_num(&e, VO_E, fields[i - 1].E);
+		erk_num_or_empty(&e, VO_FY, d.fy);
+		erk_num_or_empty(&e, VO_C, d.c);
+		erk_num_or_empty(&e, VO_OFF, d.f_offset);
+		erk_num_or_empty(&e, VO_R2, d.r2);
+		put_count(&e, VO_N, d.n);
+		erk_str(&e, VO_STATUS, r == IDENT_OK ? "ok" :
+		    ident_strerror(r));
+		erk_row(&e);
+	}
+	free_groups();
+	return erk_close(&e);
 }

@@ -1,0 +1,814 @@
+/*
+ * Parameter identification: duct flow (two methods), rheometer curves,
+ * power laws, Coulomb + viscous device fits.  See ident.h.
+ */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "ident.h"
+#include "linalg.h"
+#include "simplex.h"
+#include "slit.h"
+
+/* the two-unknown problems share one small solver */
+struct sys2 {
+	double G[3];	/* J^T J: G00, G01, G11 */
+	double g[2];	/* J^T r */
+};
+
+/* a duct window under fit */
+struct duct_ctx {
+	const struct duct_rec *r;
+	size_t m;
+	int method;		/* DUCT_*: which records it can use */
+	double gscale;		/* shear-rate scale of the window, 1/s */
+	long neval;
+};
+
+static int	solve2(const struct sys2 *, double *, double *, double *);
+static int	flowing(const struct duct_rec *);
+static int	used(const struct duct_ctx *, size_t);
+static double	sgn(double);
+static int	model_dpdx(const struct duct_rec *, double, double, double *);
+static double	exact_ssr(struct duct_ctx *, const double *);
+static void	exact_jac(struct duct_ctx *, const double *, struct sys2 *,
+		    double *, double *);
+static int	linear_start(const struct duct_ctx *, double *);
+static int	exact_refine(struct duct_ctx *, double *, double *);
+static double	exact_obj(const double *, void *);
+static int	gavin_resid(const struct duct_rec *, const double *, double *,
+		    double *, double *);
+static double	gavin_obj(const double *, void *);
+static void	gavin_jac(struct duct_ctx *, const double *, struct sys2 *,
+		    double *, double *);
+static int	duct_exact(struct duct_ctx *, struct duct_fit *);
+static int	duct_gavin(struct duct_ctx *, struct duct_fit *);
+static void	duct_judge(const struct sys2 *, double, double, double,
+		    size_t, struct duct_fit *);
+static int	power_point(double, double);
+static double	power_ssr(const double *, const double *, size_t, double,
+		    double);
+
+const char *
+ident_strerror(int r)
+{
+	switch (r) {
+	case IDENT_OK:
+		return "ok";
+	case IDENT_ETOOFEW:
+		return "too few records for the unknowns";
+	case IDENT_ESINGULAR:
+		return "the records do not determine the unknowns";
+	case IDENT_ENOCONV:
+		return "the iteration did not converge";
+	}
+	return "unknown error";
+}
+
+const char *
+duct_status_name(int s)
+{
+	static const char *const names[] = {
+		"ok", "no-flow", "one-rate", "yield-hidden", "no-fit"
+	};
+
+	return s >= 0 && s <= DUCT_NO_FIT ? names[s] : "?";
+}
+
+static double
+sgn(double x)
+{
+	return x > 0 ? 1 : x < 0 ? -1 : 0;
+}
+
+/* ---- streamed normal equations ---- */
+
+void
+ident_lsq_init(struct ident_lsq *l, size_t p)
+{
+	memset(l, 0, sizeof(*l));
+	l->p = p > IDENT_LSQ_MAXP ? IDENT_LSQ_MAXP : p;
+}
+
+void
+ident_lsq_add(struct ident_lsq *l, const double *x, double y)
+{
+	size_t i, j, p = l->p;
+
+	for (i = 0; i < p; i++) {
+		for (j = 0; j <= i; j++)
+			l->G[i * p + j] += x[i] * x[j];
+		l->g[i] += x[i] * y;
+	}
+	l->yy += y * y;
+	l->ys += y;
+	l->n++;
+}
+
+void
+ident_lsq_merge(struct ident_lsq *l, const struct ident_lsq *o)
+{
+	size_t i;
+
+	for (i = 0; i < l->p * l->p; i++)
+		l->G[i] += o->G[i];
+	for (i = 0; i < l->p; i++)
+		l->g[i] += o->g[i];
+	l->yy += o->yy;
+	l->ys += o->ys;
+	l->n += o->n;
+}
+
+int
+ident_lsq_solve(const struct ident_lsq *l, double *c, double *ssr,
+    double *sst)
+{
+	double a[IDENT_LSQ_MAXP * IDENT_LSQ_MAXP], d[IDENT_LSQ_MAXP];
+	double work[3 * IDENT_LSQ_MAXP], x[IDENT_LSQ_MAXP], anorm, rc, s;
+	size_t i, j, p = l->p;
+
+	if (p == 0 || l->n < (long)p)
+		return IDENT_ETOOFEW;
+	/* equilibrate: unit diagonal, so the condition test means what it
+	   says whatever the units of the columns */
+	for (i = 0; i < p; i++) {
+		if (!(l->G[i * p + i] > 0) || !isfinite(l->G[i * p + i]))
+			return IDENT_ESINGULAR;
+		d[i] = 1 / sqrt(l->G[i * p + i]);
+	}
+	for (i = 0; i < p; i++) {
+		for (j = 0; j <= i; j++)
+			a[i * p + j] = a[j * p + i] = l->G[i * p + j] * d[i] *
+			    d[j];
+		x[i] = l->g[i] * d[i];
+	}
+	anorm = linalg_sym_norm1(a, p);
+	if (linalg_chol(a, p) != 0)
+		return IDENT_ESINGULAR;
+	rc = linalg_chol_rcond(a, p, anorm, work);
+	if (!(rc >= 1e-13))
+		return IDENT_ESINGULAR;
+	linalg_chol_solve(a, p, x);
+	for (i = 0, s = 0; i < p; i++) {
+		c[i] = x[i] * d[i];
+		s += c[i] * l->g[i];
+	}
+	if (ssr)	/* y^T y - c^T X^T y at the solution; rounding below 0 */
+		*ssr = l->yy - s > 0 ? l->yy - s : 0;
+	if (sst) {
+		s = l->yy - l->ys * l->ys / (double)l->n;
+		*sst = s > 0 ? s : 0;
+	}
+	return IDENT_OK;
+}
+
+/*
+ * G x = g for a 2 x 2 symmetric G, equilibrated; *inv (if not NULL) gets
+ * G^-1 as G00, G01, G11 and *sin2 the squared sine of the angle between
+ * the two columns of J (0: collinear).  -1 when singular.
+ */
+static int
+solve2(const struct sys2 *s, double *x, double *inv, double *sin2)
+{
+	double d0, d1, c, s2, y0, y1;
+
+	if (!(s->G[0] > 0) || !(s->G[2] > 0) || !isfinite(s->G[0]) ||
+	    !isfinite(s->G[2]))
+		return -1;
+	d0 = sqrt(s->G[0]);
+	d1 = sqrt(s->G[2]);
+	c = s->G[1] / d0 / d1;
+	s2 = (1 - c) * (1 + c);
+	if (sin2)
+		*sin2 = s2 > 0 ? s2 : 0;
+	if (!(s2 > 4 * DBL_EPSILON))
+		return -1;
+	y0 = (s->g[0] / d0 - c * s->g[1] / d1) / s2;
+	y1 = (s->g[1] / d1 - c * s->g[0] / d0) / s2;
+	x[0] = y0 / d0;
+	x[1] = y1 / d1;
+	if (inv) {
+		inv[0] = 1 / (s2 * d0 * d0);
+		inv[1] = -c / (s2 * d0 * d1);
+		inv[2] = 1 / (s2 * d1 * d1);
+	}
+	return 0;
+}
+
+/* ---- duct flow ---- */
+
+/* Q = U = 0 holds any |p'| <= 2 tau_y / h: such a record fits nothing */
+static int
+flowing(const struct duct_rec *r)
+{
+	return r->Q != 0 || r->U != 0;
+}
+
+/* record i takes part in the fit: it flows, and for Gavin's residual
+   (B.34) applies to it (which depends on the record alone) */
+static int
+used(const struct duct_ctx *c, size_t i)
+{
+	static const double th[2] = { 1, 0 };
+	double e, pn, P;
+
+	if (!flowing(&c->r[i]))
+		return 0;
+	return c->method != DUCT_GAVIN ||
+	    gavin_resid(&c->r[i], th, &e, &pn, &P) == 0;
+}
+
+static int
+model_dpdx(const struct duct_rec *r, double eta, double tau_y, double *p)
+{
+	struct slit s = { r->U, tau_y, eta, r->h, r->b };
+	struct slit_state st;
+
+	if (slit_dpdx(&s, r->Q, &st) != SLIT_OK || !isfinite(st.dpdx))
+		return -1;
+	*p = st.dpdx;
+	return 0;
+}
+
+/* sum of squared p' residuals at th = (eta, tau_y); INFINITY outside */
+static double
+exact_ssr(struct duct_ctx *c, const double *th)
+{
+	double s = 0, p, e;
+	size_t i;
+
+	c->neval++;
+	if (!(th[0] > 0) || !(th[1] >= 0))
+		return INFINITY;
+	for (i = 0; i < c->m; i++) {
+		if (!used(c, i))
+			continue;
+		if (model_dpdx(&c->r[i], th[0], th[1], &p) != 0)
+			return INFINITY;
+		e = c->r[i].dpdx - p;
+		s += e * e;
+	}
+	return s;
+}
+
+static double
+exact_obj(const double *th, void *ctx)
+{
+	return exact_ssr(ctx, th);
+}
+
+/*
+ * The Jacobian of p' at th, summed into the normal equations (with the
+ * residual), *taueff the largest |tau_y dp'/dtau_y| and *pmax the largest
+ * |p'|.  dp'/dtau_y by a difference (central where tau_y allows);
+ * dp'/deta from Euler's relation p' = eta dp'/deta + tau_y dp'/dtau_y,
+ * exact because p' is homogeneous of degree one in (eta, tau_y).
+ */
+static void
+exact_jac(struct duct_ctx *c, const double *th, struct sys2 *s,
+    double *taueff, double *pmax)
+{
+	double p, pp, pm, jt, je, d, e;
+	size_t i;
+
+	memset(s, 0, sizeof(*s));
+	*taueff = *pmax = 0;
+	d = 1e-6 * (th[1] + th[0] * c->gscale);
+	c->neval += 3;
+	for (i = 0; i < c->m; i++) {
+		const struct duct_rec *r = &c->r[i];
+
+		if (!used(c, i) || model_dpdx(r, th[0], th[1], &p) != 0 ||
+		    model_dpdx(r, th[0], th[1] + d, &pp) != 0)
+			continue;
+		if (th[1] >= d && model_dpdx(r, th[0], th[1] - d, &pm) == 0)
+			jt = (pp - pm) / (2 * d);
+		else
+			jt = (pp - p) / d;
+		je = (p - th[1] * jt) / th[0];
+		e = r->dpdx - p;
+		s->G[0] += je * je;
+		s->G[1] += je * jt;
+		s->G[2] += jt * jt;
+		s->g[0] += je * e;
+		s->g[1] += jt * e;
+		if (fabs(th[1] * jt) > *taueff)
+			*taueff = fabs(th[1] * jt);
+		if (fabs(p) > *pmax)
+			*pmax = fabs(p);
+	}
+}
+
+/*
+ * The start: p' = eta a + tau_y c with the Newtonian a = 12 D/(b h^3),
+ * D = Q - b h U/2, and c = 3 sgn(D)/h, the slope dP/dT = 3 of the cubic
+ * at T = 0 (the exact Jacobian at the ratio tau_y/eta = 0 when U = 0).
+ * Falls back to tau_y = 0 when the pair comes out unphysical.
+ */
+static int
+linear_start(const struct duct_ctx *c, double *th)
+{
+	struct sys2 s;
+	double a, k, D, x[2];
+	size_t i;
+
+	memset(&s, 0, sizeof(s));
+	for (i = 0; i < c->m; i++) {
+		const struct duct_rec *r = &c->r[i];
+
+		if (!used(c, i))
+			continue;
+		D = r->Q - r->b * r->h * r->U / 2;
+		a = 12 * D / (r->b * r->h * r->h * r->h);
+		k = 3 * sgn(D) / r->h;
+		s.G[0] += a * a;
+		s.G[1] += a * k;
+		s.G[2] += k * k;
+		s.g[0] += a * r->dpdx;
+		s.g[1] += k * r->dpdx;
+	}
+	if (solve2(&s, x, NULL, NULL) == 0 && x[0] > 0 && x[1] >= 0) {
+		th[0] = x[0];
+		th[1] = x[1];
+		return 0;
+	}
+	/* Newtonian: eta alone */
+	th[1] = 0;
+	th[0] = s.G[0] > 0 ? s.g[0] / s.G[0] : 0;
+	if (!(th[0] > 0) || !isfinite(th[0]))
+		return -1;
+	return 0;
+}
+
+/*
+ * Gauss-Newton with the bound tau_y >= 0 and a halving line search.
+ * Returns 0 with th and *ssr at the estimate, -1 when no step helped from
+ * the start (the caller tries the simplex).
+ */
+static int
+exact_refine(struct duct_ctx *c, double *th, double *ssr)
+{
+	struct sys2 s;
+	double f, fn, dx[2], tn[2], t, te, pm;
+	int it, k, moved = 0;
+
+	f = exact_ssr(c, th);
+	if (!isfinite(f))
+		return -1;
+	for (it = 0; it < 60 && f > 0; it++) {
+		exact_jac(c, th, &s, &te, &pm);
+		if (solve2(&s, dx, NULL, NULL) != 0) {
+			/* one column: eta alone */
+			if (!(s.G[0] > 0))
+				break;
+			dx[0] = s.g[0] / s.G[0];
+			dx[1] = 0;
+		}
+		if (th[1] + dx[1] < 0) {
+			/* on the bound: tau_y = 0, the best eta for it */
+			dx[1] = -th[1];
+			dx[0] = (s.g[0] - s.G[1] * dx[1]) / s.G[0];
+		}
+		for (k = 0, t = 1; k < 40; k++, t /= 2) {
+			tn[0] = th[0] + t * dx[0];
+			tn[1] = th[1] + t * dx[1];
+			if (tn[1] < 0)
+				tn[1] = 0;
+			fn = exact_ssr(c, tn);
+			if (fn <= f)
+				break;
+		}
+		if (k == 40)
+			break;	/* at the floor of rounding */
+		moved = 1;
+		th[0] = tn[0];
+		th[1] = tn[1];
+		if (fabs(t * dx[0]) <= 1e-15 * th[0] &&
+		    fabs(t * dx[1]) <= 1e-15 * (th[1] + th[0] * c->gscale)) {
+			f = fn;
+			break;
+		}
+		f = fn;
+	}
+	*ssr = f;
+	return moved || f == 0 ? 0 : -1;
+}
+
+/*
+ * What the estimate says, from the Jacobian at it (normal equations s,
+ * residual sum of squares ssr over n records): collinear columns (one
+ * flow state), the yield stress within two standard errors of zero or
+ * below the resolution of p' (hidden), otherwise both identified.
+ */
+static void
+duct_judge(const struct sys2 *s, double ssr, double taueff, double pmax,
+    size_t n, struct duct_fit *fit)
+{
+	double x[2], inv[3], sin2, s2;
+
+	if (solve2(s, x, inv, &sin2) != 0 || sin2 < 1e-12) {
+		fit->status = DUCT_ONE_RATE;
+		return;
+	}
+	if (n > 2) {
+		s2 = ssr / (double)(n - 2);
+		fit->se_eta = sqrt(s2 * inv[0]);
+		fit->se_tau_y = sqrt(s2 * inv[2]);
+	}
+	if (!(fit->tau_y > 2 * fit->se_tau_y) || taueff <= 1e-9 * pmax) {
+		fit->status = DUCT_YIELD_HIDDEN;
+		fit->tau_y = fit->se_tau_y = NAN;
+		return;
+	}
+	fit->status = DUCT_OK;
+}
+
+static int
+duct_exact(struct duct_ctx *c, struct duct_fit *fit)
+{
+	struct sys2 s;
+	struct simplex_opt o;
+	double th[2], ssr, te, pm, lo[2] = { 0, 0 }, step[2];
+
+	if (linear_start(c, th) != 0)
+		return DUCT_NO_FIT;
+	if (exact_refine(c, th, &ssr) != 0) {
+		simplex_defaults(&o);
+		lo[0] = 1e-12 * th[0];
+		step[0] = 0.1 * th[0];
+		step[1] = 0.1 * th[1] + 0.01 * th[0] * c->gscale;
+		o.lo = lo;
+		o.step = step;
+		if (simplex_min(exact_obj, c, 2, th, &o, NULL) != SIMPLEX_OK)
+			return DUCT_NO_FIT;
+		ssr = exact_ssr(c, th);
+	}
+	fit->eta = th[0];
+	fit->tau_y = th[1];
+	fit->rms = sqrt(ssr / (double)fit->nused);
+	exact_jac(c, th, &s, &te, &pm);
+	duct_judge(&s, ssr, te, pm, fit->nused, fit);
+	return fit->status;
+}
+
+/*
+ * The residual (B.36) of record r at th = (eta, tau_y): *e = P_approx -
+ * P (dimensionless), *P and *pn = p'_N = 12 Q eta/(b h^3) (Pa/m), which
+ * turns e into p'.  A record with Q < 0 is its mirror image (Q, U, p'
+ * negated); -1 where (B.34) does not apply (Q = 0, V outside [0, 1/2]).
+ */
+static int
+gavin_resid(const struct duct_rec *r, const double *th, double *e,
+    double *pn, double *P)
+{
+	double sq = r->Q < 0 ? -1 : 1, Q = sq * r->Q, T, V, Pa;
+
+	if (!(Q > 0))
+		return -1;
+	*pn = 12 * Q * th[0] / (r->b * r->h * r->h * r->h);
+	*P = sq * r->dpdx / *pn;
+	T = th[1] * r->b * r->h * r->h / (12 * Q * th[0]);
+	V = r->b * r->h * sq * r->U / (2 * Q);
+	if (!(V >= 0 && V <= 0.5) || slit_approx(T, V, &Pa) != 0)
+		return -1;
+	*e = Pa - *P;
+	return 0;
+}
+
+/* J(eta, tau_y) = sum of e_m^2, the dissertation's objective */
+static double
+gavin_obj(const double *th, void *ctx)
+{
+	struct duct_ctx *c = ctx;
+	double s = 0, e, pn, P;
+	size_t i;
+
+	c->neval++;
+	if (!(th[0] > 0) || !(th[1] >= 0))
+		return INFINITY;
+	for (i = 0; i < c->m; i++)
+		if (used(c, i) && gavin_resid(&c->r[i], th, &e, &pn, &P) == 0)
+			s += e * e;
+	return s;
+}
+
+/*
+ * The Jacobian of (B.36) by central differences (one-sided at the bound
+ * tau_y = 0), into normal equations, for the standard errors; *taueff
+ * the largest |tau_y de/dtau_y|, *pmax the largest |P|.
+ */
+static void
+gavin_jac(struct duct_ctx *c, const double *th, struct sys2 *s,
+    double *taueff, double *pmax)
+{
+	double t[2], ep, em, pn, P, Pd, j[2], d[2], e;
+	size_t i, k;
+
+	memset(s, 0, sizeof(*s));
+	*taueff = *pmax = 0;
+	d[0] = 1e-6 * th[0];
+	d[1] = 1e-6 * (th[1] + th[0] * c->gscale);
+	c->neval += 4;
+	for (i = 0; i < c->m; i++) {
+		if (!used(c, i) || gavin_resid(&c->r[i], th, &e, &pn, &P) != 0)
+			continue;
+		for (k = 0; k < 2; k++) {
+			t[0] = th[0];
+			t[1] = th[1];
+			t[k] = th[k] + d[k];
+			if (gavin_resid(&c->r[i], t, &ep, &pn, &Pd) != 0)
+				ep = e;
+			t[k] = th[k] - d[k] >= 0 ? th[k] - d[k] : th[k];
+			if (gavin_resid(&c->r[i], t, &em, &pn, &Pd) != 0)
+				em = e;
+			j[k] = (ep - em) / (th[k] + d[k] - t[k]);
+		}
+		s->G[0] += j[0] * j[0];
+		s->G[1] += j[0] * j[1];
+		s->G[2] += j[1] * j[1];
+		s->g[0] += j[0] * e;
+		s->g[1] += j[1] * e;
+		if (fabs(th[1] * j[1]) > *taueff)
+			*taueff = fabs(th[1] * j[1]);
+		if (fabs(P) > *pmax)
+			*pmax = fabs(P);
+	}
+}
+
+static int
+duct_gavin(struct duct_ctx *c, struct duct_fit *fit)
+{
+	struct simplex_opt o;
+	struct simplex_res res;
+	struct sys2 s;
+	double th[2], lo[2], step[2], e, pn, P, ss = 0, te, pm;
+	size_t i;
+
+	if (fit->nused < 3 || linear_start(c, th) != 0)
+		return DUCT_NO_FIT;
+	simplex_defaults(&o);
+	lo[0] = 1e-12 * th[0];
+	lo[1] = 0;
+	step[0] = 0.1 * th[0];
+	step[1] = 0.1 * th[1] + 0.01 * th[0] * c->gscale;
+	o.lo = lo;
+	o.step = step;
+	o.maxeval = 4000;
+	if (simplex_min(gavin_obj, c, 2, th, &o, &res) != SIMPLEX_OK)
+		return DUCT_NO_FIT;
+	fit->eta = th[0];
+	fit->tau_y = th[1];
+	for (i = 0; i < c->m; i++)
+		if (used(c, i) && gavin_resid(&c->r[i], th, &e, &pn, &P) == 0)
+			ss += e * pn * e * pn;
+	fit->rms = sqrt(ss / (double)fit->nused);
+	gavin_jac(c, th, &s, &te, &pm);
+	/* standard errors from the residual the method minimises */
+	duct_judge(&s, res.f, te, pm, fit->nused, fit);
+	return fit->status;
+}
+
+int
+duct_fit(const struct duct_rec *r, size_t m, int method,
+    struct duct_fit *fit)
+{
+	struct duct_ctx c;
+	size_t i, nflow = 0;
+	double g;
+
+	memset(fit, 0, sizeof(*fit));
+	fit->tau_y = fit->eta = fit->se_tau_y = fit->se_eta = NAN;
+	fit->rms = NAN;
+	memset(&c, 0, sizeof(c));
+	c.r = r;
+	c.m = m;
+	c.method = method == DUCT_GAVIN ? DUCT_GAVIN : DUCT_EXACT;
+	for (i = 0; i < m; i++) {
+		if (!flowing(&r[i]))
+			continue;
+		nflow++;
+		/* the Newtonian wall shear rate: the scale of tau_y / eta */
+		g = 6 * fabs(r[i].Q - r[i].b * r[i].h * r[i].U / 2) /
+		    (r[i].b * r[i].h * r[i].h) + fabs(r[i].U) / r[i].h;
+		if (g > c.gscale)
+			c.gscale = g;
+		fit->nused += used(&c, i);
+	}
+	if (nflow == 0)
+		fit->status = DUCT_NO_FLOW;
+	else if (fit->nused < 2)
+		fit->status = fit->nused == nflow ? DUCT_ONE_RATE : DUCT_NO_FIT;
+	else if (c.method == DUCT_GAVIN)
+		fit->status = duct_gavin(&c, fit);
+	else
+		fit->status = duct_exact(&c, fit);
+	fit->neval = c.neval;
+	if (fit->status == DUCT_NO_FIT || fit->status == DUCT_ONE_RATE ||
+	    fit->status == DUCT_NO_FLOW) {
+		fit->tau_y = fit->eta = fit->se_tau_y = fit->se_eta = NAN;
+		if (fit->status != DUCT_ONE_RATE)
+			fit->rms = NAN;
+	}
+	return fit->status;
+}
+
+/* ---- rheometer ---- */
+
+void
+bingham_init(struct bingham_acc *a, double rate_min, double rate_max)
+{
+	memset(a, 0, sizeof(*a));
+	a->rate_min = rate_min;
+	a->rate_max = rate_max;
+	ident_lsq_init(&a->l, 2);
+}
+
+void
+bingham_add(struct bingham_acc *a, double rate, double stress)
+{
+	double x[2];
+
+	/* at rate 0 the stress is anywhere in [-tau_y, tau_y] */
+	if (rate == 0 || !(fabs(rate) >= a->rate_min) ||
+	    !(fabs(rate) <= a->rate_max))
+		return;
+	x[0] = sgn(rate);
+	x[1] = rate;
+	ident_lsq_add(&a->l, x, stress);
+	a->smean += x[0] * stress;
+	a->nmean++;
+}
+
+int
+bingham_fit(const struct bingham_acc *a, int mean, struct bingham_fit *f)
+{
+	double c[2], ssr, sst;
+	int r;
+
+	f->tau_y = f->eta = f->r2 = NAN;
+	f->n = a->nmean;
+	if (mean) {
+		if (a->nmean < 1)
+			return IDENT_ETOOFEW;
+		f->tau_y = a->smean / (double)a->nmean;
+		return IDENT_OK;
+	}
+	if (a->l.n < 3)
+		return IDENT_ETOOFEW;
+	if ((r = ident_lsq_solve(&a->l, c, &ssr, &sst)) != IDENT_OK)
+		return r;
+	f->tau_y = c[0];
+	f->eta = c[1];
+	f->r2 = sst > 0 ? 1 - ssr / sst : NAN;
+	return IDENT_OK;
+}
+
+/* a point of the power law: E > 0 (the zero field has no logarithm) */
+static int
+power_point(double E, double tau)
+{
+	return E > 0 && isfinite(E) && isfinite(tau);
+}
+
+static double
+power_ssr(const double *E, const double *tau, size_t n, double alpha,
+    double beta)
+{
+	double s = 0, e;
+	size_t i;
+
+	for (i = 0; i < n; i++) {
+		if (!power_point(E[i], tau[i]))
+			continue;
+		e = tau[i] - alpha * pow(E[i], beta);
+		s += e * e;
+	}
+	return s;
+}
+
+int
+power_law_fit(const double *E, const double *tau, size_t n,
+    struct power_fit *f)
+{
+	struct ident_lsq l;
+	struct sys2 s;
+	double c[2], x[2], th[2], dx[2], inv[3], ssr, fn, lam = 1e-3;
+	double mean = 0, sst = 0, ek, lk;
+	size_t i, np = 0;
+	int it, conv = 0;
+
+	memset(f, 0, sizeof(*f));
+	f->alpha = f->beta = f->se_alpha = f->se_beta = f->r2 = NAN;
+	ident_lsq_init(&l, 2);
+	for (i = 0; i < n; i++) {
+		if (!power_point(E[i], tau[i]))
+			continue;
+		np++;
+		mean += tau[i];
+		if (tau[i] > 0) {
+			x[0] = 1;
+			x[1] = log(E[i]);
+			ident_lsq_add(&l, x, log(tau[i]));
+		}
+	}
+	f->n = np;
+	if (np < 2 || l.n < 2)
+		return IDENT_ETOOFEW;
+	if (ident_lsq_solve(&l, c, NULL, NULL) != IDENT_OK)
+		return IDENT_ESINGULAR;
+	th[0] = exp(c[0]);
+	th[1] = c[1];
+	mean /= (double)np;
+	for (i = 0; i < n; i++)
+		if (power_point(E[i], tau[i]))
+			sst += (tau[i] - mean) * (tau[i] - mean);
+	/* Levenberg-Marquardt on the residual tau - alpha E^beta */
+	ssr = power_ssr(E, tau, n, th[0], th[1]);
+	for (it = 0; it < 500 && !conv; it++) {
+		memset(&s, 0, sizeof(s));
+		for (i = 0; i < n; i++) {
+			if (!power_point(E[i], tau[i]))
+				continue;
+			ek = pow(E[i], th[1]);
+			lk = log(E[i]);
+			x[0] = ek;
+			x[1] = th[0] * ek * lk;
+			s.G[0] += x[0] * x[0];
+			s.G[1] += x[0] * x[1];
+			s.G[2] += x[1] * x[1];
+			s.g[0] += x[0] * (tau[i] - th[0] * ek);
+			s.g[1] += x[1] * (tau[i] - th[0] * ek);
+		}
+		if (ssr == 0)
+			break;
+		for (;;) {
+			struct sys2 d = s;
+
+			d.G[0] *= 1 + lam;
+			d.G[2] *= 1 + lam;
+			if (solve2(&d, dx, NULL, NULL) != 0)
+				return IDENT_ESINGULAR;
+			fn = power_ssr(E, tau, n, th[0] + dx[0], th[1] + dx[1]);
+			if (fn <= ssr) {
+				conv = fabs(dx[0]) <= 1e-15 * fabs(th[0]) &&
+				    fabs(dx[1]) <= 1e-15 * (fabs(th[1]) + 1);
+				th[0] += dx[0];
+				th[1] += dx[1];
+				conv = conv || fn == ssr;
+				ssr = fn;
+				lam = lam / 10 > 1e-12 ? lam / 10 : 1e-12;
+				break;
+			}
+			lam *= 10;
+			if (lam > 1e16) {
+				conv = 1;	/* no step helps: at the minimum */
+				break;
+			}
+		}
+	}
+	if (!conv && ssr != 0)
+		return IDENT_ENOCONV;
+	f->alpha = th[0];
+	f->beta = th[1];
+	f->r2 = sst > 0 ? 1 - ssr / sst : NAN;
+	if (np > 2 && solve2(&s, dx, inv, NULL) == 0) {
+		double s2 = ssr / (double)(np - 2);
+
+		f->se_alpha = sqrt(s2 * inv[0]);
+		f->se_beta = sqrt(s2 * inv[2]);
+	}
+	return IDENT_OK;
+}
+
+/* ---- device ---- */
+
+void
+device_add(struct ident_lsq *l, double v, double f)
+{
+	double x[3];
+
+	x[0] = sgn(v);
+	x[1] = v;
+	x[2] = 1;
+	ident_lsq_add(l, x, f);
+}
+
+int
+device_fit(const struct ident_lsq *l, struct device_fit *f)
+{
+	double c[3], ssr, sst;
+	int r;
+
+	f->fy = f->c = f->f_offset = f->r2 = NAN;
+	f->n = l->n;
+	if (l->n < 4)
+		return IDENT_ETOOFEW;
+	if ((r = ident_lsq_solve(l, c, &ssr, &sst)) != IDENT_OK)
+		return r;
+	f->fy = c[0];
+	f->c = c[1];
+	f->f_offset = c[2];
+	f->r2 = sst > 0 ? 1 - ssr / sst : NAN;
+	return IDENT_OK;
+}
