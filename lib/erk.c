@@ -936,25 +936,42 @@ double
 erk_velocity(struct erk *e, struct erk_param *tp, struct erk_param *xp,
     int w)
 {
-	double t[2 * 64 + 1], x[2 * 64 + 1], v;
-	size_t n = 0;
+	double t[2 * 64 + 1], x[2 * 64 + 1], tj, xj, v;
+	size_t n = 1, lo = 64, hi = 64;
 	int j;
 
 	if (w < 1 || w > e->win || w > 64)
 		die("internal error: velocity window %d outside the record "
 		    "window %d", w, e->win);
-	t[0] = erk_get(e, tp);	/* the current record's own errors first */
-	x[0] = erk_get(e, xp);
+	t[64] = erk_get(e, tp);	/* the current record's own errors first */
+	x[64] = erk_get(e, xp);
 	if (e->failed)
 		return NAN;
-	for (j = -w; j <= w; j++)
-		if (erk_get_rel(e, tp, j, &t[n]) == 0 &&
-		    erk_get_rel(e, xp, j, &x[n]) == 0)
-			n++;
-	v = deriv_slope(t, x, n);
+	/*
+	 * Outwards from the record, as long as time increases: records of
+	 * separate tests joined end to end (t starting again) stay apart.
+	 */
+	for (j = 1; j <= w; j++) {
+		if (erk_get_rel(e, tp, j, &tj) != 0 ||
+		    erk_get_rel(e, xp, j, &xj) != 0 || !(tj > t[hi]))
+			break;
+		hi++;
+		t[hi] = tj;
+		x[hi] = xj;
+	}
+	for (j = 1; j <= w; j++) {
+		if (erk_get_rel(e, tp, -j, &tj) != 0 ||
+		    erk_get_rel(e, xp, -j, &xj) != 0 || !(tj < t[lo]))
+			break;
+		lo--;
+		t[lo] = tj;
+		x[lo] = xj;
+	}
+	n = hi - lo + 1;
+	v = deriv_slope(t + lo, x + lo, n);
 	if (isnan(v))
 		erk_fail(e, NULL, "cannot derive a velocity: %zu good "
-		    "sample%s within %d record%s (or equal times)", n,
+		    "sample%s within %d record%s of increasing time", n,
 		    n == 1 ? "" : "s", w, w == 1 ? "" : "s");
 	return v;
 }

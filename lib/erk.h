@@ -172,7 +172,8 @@ int	erk_get_rel(struct erk *, struct erk_param *, int j, double *x);
 /*
  * dx/dt at the current record from quantities t and x of the records
  * within w places of it (w >= 1; deriv_slope over the window, truncated at
- * the ends of the data).  Needs erk_window(&e, w).  NAN (and the record
+ * the ends of the data and where time stops increasing, so records of
+ * separate tests joined end to end are not mixed).  Needs erk_window(&e, w).  NAN (and the record
  * marked bad) when fewer than two samples or equal times.
  */
 double	erk_velocity(struct erk *, struct erk_param *t, struct erk_param *x,
