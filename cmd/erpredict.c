@@ -1,23 +1,590 @@
 /*
- * erpredict: apply erfit models to new records.
- * Not written yet: it handles the common options and says so.
+ * erpredict: apply an erfit model to new records.  Forward: the model's
+ * target (f_hat) and the residual where the record has the target; or a
+ * summary of the errors, overall or per group.  Inverse: the field needed
+ * for a wanted force, held within the field's limits with the forward
+ * model.  Surfaces: the model on a grid over its bounds, as gnuplot splot
+ * blocks.  Records outside the model's bounds are evaluated at the bound
+ * and counted, never extrapolated.
  */
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include "cheb.h"
 #include "erk.h"
+#include "num.h"
+#include "roots.h"
 #include "util.h"
 
-static const struct erk_spec spec = {
-	"erpredict", "usage: erpredict [options] < records",
-	"erpredict: apply erfit models to new records (not implemented yet).", NULL, NULL, 0, NULL, NULL, NULL
+#define MAXPAR	(2 * CHEB_MAXVAR + 6)
+
+static struct erk_param par[MAXPAR];
+static size_t npar;
+
+static struct cheb_model model, fwd;	/* -m, and --forward */
+static const char *model_path, *fwd_path;
+static int summary, strict_bounds, refine, window = 1, gridn[2];
+static const char *summary_by;
+static double emin = NAN, emax = NAN;
+static char *at_list;
+
+/* where each model variable comes from */
+static int vpar[CHEB_MAXVAR];	/* its parameter */
+static int fvpar[CHEB_MAXVAR];	/* --forward's variables */
+static int p_target = -1, p_t = -1, p_x = -1, p_group = -1;
+static int derive = -1;		/* the model variable derived from t, x */
+
+enum { OPT_MODEL = 'm', OPT_SUMMARY = 512, OPT_SUMMARY_BY, OPT_STRICT,
+	OPT_FORWARD, OPT_EMIN, OPT_EMAX, OPT_GRID, OPT_AT, OPT_WINDOW,
+	OPT_REFINE };
+
+static const struct option longopts[] = {
+	{ "model", required_argument, NULL, OPT_MODEL },
+	{ "summary", no_argument, NULL, OPT_SUMMARY },
+	{ "summary-by", required_argument, NULL, OPT_SUMMARY_BY },
+	{ "strict-bounds", no_argument, NULL, OPT_STRICT },
+	{ "forward", required_argument, NULL, OPT_FORWARD },
+	{ "emin", required_argument, NULL, OPT_EMIN },
+	{ "emax", required_argument, NULL, OPT_EMAX },
+	{ "grid", required_argument, NULL, OPT_GRID },
+	{ "at", required_argument, NULL, OPT_AT },
+	{ "window", required_argument, NULL, OPT_WINDOW },
+	{ "refine", no_argument, NULL, OPT_REFINE },
+	{ NULL, 0, NULL, 0 }
 };
+
+static const char options_help[] =
+"  -m, --model FILE      the model (erfit output); required\n"
+"  --summary             instead of the records, one record of n, rmse, e,\n"
+"                        max_abs, clamped\n"
+"  --summary-by COL      one summary record per value of column COL\n"
+"  --strict-bounds       a record outside the model's bounds is an error\n"
+"                        (default: evaluated at the bound and counted)\n"
+"  --forward FILE        inverse mode: -m is an inverse model E(x, v, |f|),\n"
+"                        FILE the forward model f(x, v, E)\n"
+"  --emin X, --emax X    inverse mode: the field's limits (default: the\n"
+"                        forward model's bounds)\n"
+"  --refine              inverse mode: from the inverse model's value,\n"
+"                        solve the forward model for the field that gives\n"
+"                        the wanted |f| exactly (Brent on [emin, emax])\n"
+"  --grid NxM            the model on an N by M grid over the bounds of\n"
+"                        its first two variables (gnuplot splot blocks)\n"
+"  --at NAME=X,...       --grid: the value of each further variable\n"
+"                        (default: the middle of its bounds)\n"
+"  --window W            a model variable v missing from the input is\n"
+"                        derived from t and x over W records each side\n"
+"                        (default: the model's own window, else 1)\n";
+
+static int	opt(int, const char *);
+static const char *prescan(int, char **, const char *, const char *);
+static void	load(const char *, struct cheb_model *);
+static int	add_param(const char *, int, const char *);
+static int	dim_of(const char *);
+static void	setup(void);
+static void	predict(struct erk *);
+static void	inverse(struct erk *);
+static void	grid(struct erk *);
+static double	force_gap(double, void *);
+
+/* |f| of the forward model at field E, less the wanted |f| */
+struct gap {
+	double *fv;	/* the forward model's variables at this motion */
+	int fe;		/* which of them is the field */
+	double fw;	/* the wanted |f| */
+};
+static void	add_group(const char *, size_t, double, double, int);
+static void	write_summary(struct erk *);
+
+static const struct erk_spec spec_template = {
+	"erpredict",
+	"usage: erpredict -m MODEL [options] < records\n"
+	"       erpredict -m MODEL --summary[-by COL] [options] < records\n"
+	"       erpredict -m INVERSE --forward MODEL [options] < records\n"
+	"       erpredict -m MODEL --grid NxM [--at NAME=X,...]",
+	"Evaluates a Chebyshev model written by erfit(1) for each record and\n"
+	"appends <target>_hat and, where the record has the target, <target>_res\n"
+	"(measured minus predicted).  The quantities are the model's variables.",
+	options_help, par, 0, longopts, "m:", opt
+};
+
+static int
+opt(int c, const char *arg)
+{
+	char *end;
+	long n;
+
+	switch (c) {
+	case OPT_MODEL:
+		return 0;	/* read before the options (prescan) */
+	case OPT_FORWARD:
+		return 0;
+	case OPT_SUMMARY:
+		summary = 1;
+		return 0;
+	case OPT_SUMMARY_BY:
+		summary = 1;	/* the column was read by prescan */
+		return 0;
+	case OPT_STRICT:
+		strict_bounds = 1;
+		return 0;
+	case OPT_REFINE:
+		refine = 1;
+		return 0;
+	case OPT_EMIN:
+		emin = erk_parse_option_number("--emin", arg);
+		return 0;
+	case OPT_EMAX:
+		emax = erk_parse_option_number("--emax", arg);
+		return 0;
+	case OPT_GRID:
+		gridn[0] = (int)strtol(arg, &end, 10);
+		if (*end != 'x' || gridn[0] < 2 || gridn[0] > 100000)
+			erk_usage("--grid: NxM with N, M from 2 to 1e5, not "
+			    "'%s'", arg);
+		gridn[1] = (int)strtol(end + 1, &end, 10);
+		if (*end != '\0' || gridn[1] < 2 || gridn[1] > 100000)
+			erk_usage("--grid: NxM with N, M from 2 to 1e5, not "
+			    "'%s'", arg);
+		return 0;
+	case OPT_AT:
+		at_list = xstrdup(arg);
+		return 0;
+	case OPT_WINDOW:
+		n = strtol(arg, &end, 10);
+		if (*arg == '\0' || *end != '\0' || n < 1 || n > 64)
+			erk_usage("--window: 1 to 64 records, not '%s'", arg);
+		window = (int)n;
+		return 0;
+	}
+	return -1;
+}
+
+/*
+ * The quantities are the model's variables, so the model is read before
+ * the options are parsed: find -m FILE (and --forward FILE, and the
+ * --summary-by column, a quantity too) first.
+ */
+static const char *
+prescan(int argc, char **argv, const char *shortopt, const char *longopt)
+{
+	size_t n = strlen(longopt);
+	int i;
+
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--") == 0)
+			break;
+		if (i + 1 < argc && (strcmp(argv[i], longopt) == 0 ||
+		    (shortopt && strcmp(argv[i], shortopt) == 0)))
+			return argv[i + 1];
+		if (strncmp(argv[i], longopt, n) == 0 && argv[i][n] == '=')
+			return argv[i] + n + 1;
+		if (shortopt && strncmp(argv[i], shortopt, 2) == 0 &&
+		    argv[i][2] != '\0' && argv[i][1] != '-')
+			return argv[i] + 2;
+	}
+	return NULL;
+}
+
+static void
+load(const char *path, struct cheb_model *m)
+{
+	char err[256];
+	FILE *fp;
+
+	if ((fp = fopen(path, "r")) == NULL)
+		die("%s: %s", path, strerror(errno));
+	if (cheb_model_read(fp, m, err, sizeof(err)) != 0)
+		die("%s: %s", path, err);
+	fclose(fp);
+}
+
+/* units of the canonical names a model's variables usually have */
+static int
+dim_of(const char *name)
+{
+	static const struct { const char *n; int d; } dims[] = {
+		{ "x", DIM_LENGTH }, { "v", DIM_VELOCITY }, { "a", DIM_ACCEL },
+		{ "f", DIM_FORCE }, { "E", DIM_FIELD }, { "I", DIM_CURRENT },
+		{ "u", DIM_VOLTAGE }, { "t", DIM_TIME },
+	};
+	size_t i;
+
+	for (i = 0; i < sizeof(dims) / sizeof(dims[0]); i++)
+		if (strcmp(dims[i].n, name) == 0)
+			return dims[i].d;
+	return DIM_ONE;
+}
+
+/* One parameter per distinct name. */
+static int
+add_param(const char *name, int flags, const char *help)
+{
+	size_t i;
+
+	for (i = 0; i < npar; i++)
+		if (strcmp(par[i].name, name) == 0) {
+			par[i].flags |= flags;
+			return (int)i;
+		}
+	if (npar == MAXPAR)
+		die("too many quantities");
+	par[npar].name = name;
+	par[npar].dim = dim_of(name);
+	par[npar].flags = flags | PAR_USED;
+	par[npar].def = NAN;
+	par[npar].help = help;
+	return (int)npar++;
+}
+
+/* The quantities this run reads. */
+static void
+setup(void)
+{
+	int d;
+
+	for (d = 0; d < model.nvar; d++) {
+		vpar[d] = add_param(model.name[d], 0, "a model variable");
+		if (strcmp(model.name[d], "v") == 0 ||
+		    strcmp(model.name[d], model.derived) == 0)
+			derive = d;
+	}
+	if (derive >= 0) {
+		p_t = add_param(model.dt[0] ? model.dt : "t", PAR_NOOPTION,
+		    "time, to derive v when there is no v column");
+		p_x = add_param(model.dx[0] ? model.dx : "x", PAR_NOOPTION,
+		    "displacement, to derive v");
+		if (model.dwindow > 0)
+			window = model.dwindow;
+	}
+	if (fwd_path) {
+		for (d = 0; d < fwd.nvar; d++)
+			fvpar[d] = strcmp(fwd.name[d], model.target) == 0 ? -1 :
+			    add_param(fwd.name[d], 0, "a forward model "
+			    "variable");
+	} else
+		p_target = add_param(model.target, 0,
+		    "the measured target (for residuals and summaries)");
+	if (summary_by)
+		p_group = add_param(summary_by, PAR_NOOPTION | PAR_NONFINITE,
+		    "the column that groups the summaries");
+}
 
 int
 main(int argc, char **argv)
 {
+	struct erk_spec spec = spec_template;
 	struct erk e;
+	char name[2][CHEB_NAMESZ + 8];
+	const char *outnames[2];
+	int d;
 
+	progname = "erpredict";
+	model_path = prescan(argc, argv, "-m", "--model");
+	fwd_path = prescan(argc, argv, NULL, "--forward");
+	summary_by = prescan(argc, argv, NULL, "--summary-by");
+	if (model_path)
+		load(model_path, &model);
+	if (fwd_path)
+		load(fwd_path, &fwd);
+	if (model_path)
+		setup();
+	spec.npar = npar;
 	erk_init(&e, &spec, argc, argv);
-	warnx("not implemented yet");
-	return 1;
+	if (model_path == NULL)
+		erk_usage("-m MODEL is needed");
+	if (fwd_path) {
+		for (d = 0; d < fwd.nvar; d++)
+			if (fvpar[d] < 0)
+				break;
+		if (d == fwd.nvar || model.absvar < 0)
+			erk_usage("--forward: the forward model must have the "
+			    "inverse model's target %s among its variables, "
+			    "and -m must be an inverse model", model.target);
+		if (isnan(emin))
+			emin = fwd.lo[d];
+		if (isnan(emax))
+			emax = fwd.hi[d];
+		if (!(emin <= emax))
+			erk_usage("--emin must not exceed --emax");
+	}
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	if (gridn[0]) {
+		grid(&e);
+		return erk_close(&e);
+	}
+	if (derive >= 0)
+		erk_window(&e, window);
+	e.readonly = summary;
+	if (!erk_open(&e)) {
+		if (summary)
+			write_summary(&e);
+		return erk_close(&e);
+	}
+	for (d = 0; d < model.nvar; d++)
+		if (d != derive && !erk_have(&par[vpar[d]]))
+			die("missing column %s, a variable of the model",
+			    model.name[d]);
+	if (derive >= 0 && !erk_have(&par[vpar[derive]]) &&
+	    (!erk_have(&par[p_t]) || !erk_have(&par[p_x])))
+		die("missing column %s (or columns %s and %s to derive it)",
+		    model.name[derive], par[p_t].name, par[p_x].name);
+	if (summary && !erk_have(&par[p_target]))
+		die("--summary needs the measured %s column", model.target);
+	snprintf(name[0], sizeof(name[0]), "%s_hat", model.target);
+	snprintf(name[1], sizeof(name[1]), "%s_%s", model.target,
+	    fwd_path ? "clamp" : "res");
+	outnames[0] = name[0];
+	outnames[1] = fwd_path || erk_have(&par[p_target]) ? name[1] : NULL;
+	if (!summary)
+		erk_columns(&e, outnames, 2);
+	while (erk_next(&e)) {
+		if (fwd_path)
+			inverse(&e);
+		else
+			predict(&e);
+		erk_emit(&e);
+	}
+	if (summary)
+		write_summary(&e);
+	return erk_close(&e);
+}
+
+/* A model variable of the current record, derived when asked to be. */
+static double
+get_var(struct erk *e, int d)
+{
+	if (d == derive && !erk_have(&par[vpar[d]]))
+		return erk_velocity(e, &par[p_t], &par[p_x], window);
+	return erk_get(e, &par[vpar[d]]);
+}
+
+static void
+predict(struct erk *e)
+{
+	double vars[CHEB_MAXVAR], y, f = NAN;
+	size_t glen = 0;
+	const char *g = "";
+	int d, clamped;
+
+	for (d = 0; d < model.nvar; d++)
+		vars[d] = get_var(e, d);
+	if (erk_have(&par[p_target]))
+		f = erk_get(e, &par[p_target]);
+	if (erk_failed(e))
+		return;
+	y = cheb_eval(&model, vars, &clamped);
+	if (clamped && strict_bounds) {
+		for (d = 0; d < model.nvar - 1; d++)
+			if (!(vars[d] >= model.lo[d] && vars[d] <= model.hi[d]))
+				break;
+		erk_fail(e, &par[vpar[d]], "outside the model's bounds "
+		    "[%g, %g]", model.lo[d], model.hi[d]);
+		return;
+	}
+	if (!summary) {
+		erk_num(e, 0, y);
+		if (!isnan(f))
+			erk_num(e, 1, f - y);
+	} else {
+		if (p_group >= 0)
+			g = erk_text(e, &par[p_group], &glen);
+		add_group(g, glen, f, y, clamped);
+	}
+}
+
+/*
+ * The field for a wanted force (PHYSICS.md section 5.2.2): the inverse
+ * model's value, except where the forward model says the wanted |f| is
+ * out of reach at this motion: below what emin gives (emin), above what
+ * emax gives (emax).
+ */
+static void
+inverse(struct erk *e)
+{
+	double iv[CHEB_MAXVAR], fv[CHEB_MAXVAR], E, flo, fhi, fw;
+	int d, fe = -1, cl;
+	const char *status = "none";
+
+	for (d = 0; d < model.nvar; d++)
+		iv[d] = get_var(e, d);
+	for (d = 0; d < fwd.nvar; d++) {
+		int k;
+
+		if (fvpar[d] < 0) {
+			fe = d;
+			continue;
+		}
+		/* the same quantity as one of the inverse model's (a derived
+		   v included), or one of its own */
+		for (k = 0; k < model.nvar && vpar[k] != fvpar[d]; k++)
+			;
+		fv[d] = k < model.nvar ? iv[k] : erk_get(e, &par[fvpar[d]]);
+	}
+	if (erk_failed(e))
+		return;
+	fw = model.absvar >= 0 ? fabs(iv[model.absvar]) : NAN;
+	E = cheb_eval(&model, iv, &cl);
+	if (fe >= 0 && !isnan(fw)) {
+		fv[fe] = emin;
+		flo = fabs(cheb_eval(&fwd, fv, &cl));
+		fv[fe] = emax;
+		fhi = fabs(cheb_eval(&fwd, fv, &cl));
+		if (fw <= flo) {
+			E = emin;
+			status = "emin";
+		} else if (fw >= fhi) {
+			E = emax;
+			status = "emax";
+		}
+	}
+	if (E < emin) {
+		E = emin;
+		status = "emin";
+	} else if (E > emax) {
+		E = emax;
+		status = "emax";
+	}
+	if (refine && strcmp(status, "none") == 0 && fe >= 0) {
+		struct gap g = { fv, fe, fw };
+		double fa, fb, x;
+
+		fa = force_gap(emin, &g);
+		fb = force_gap(emax, &g);
+		/* the forward model is not monotone in E here: keep E */
+		if (fa <= 0 && fb >= 0 && root_brent_fab(force_gap, &g, emin,
+		    fa, emax, fb, 0, 200, &x) == ROOT_OK)
+			E = x;
+		else
+			status = "not-monotone";
+	}
+	erk_num(e, 0, E);
+	erk_str(e, 1, status);
+}
+
+static double
+force_gap(double E, void *arg)
+{
+	struct gap *g = arg;
+	int cl;
+
+	g->fv[g->fe] = E;
+	return fabs(cheb_eval(&fwd, g->fv, &cl)) - g->fw;
+}
+
+/* The model on a grid over the bounds of its first two variables. */
+static void
+grid(struct erk *e)
+{
+	const char *names[CHEB_MAXVAR + 1];
+	char tname[CHEB_NAMESZ + 8], *item, *eq, *save = NULL;
+	double vars[CHEB_MAXVAR];
+	int i, j, d, cl;
+
+	if (model.nvar < 2)
+		erk_usage("--grid needs a model of two or more variables");
+	for (d = 0; d < model.nvar; d++)
+		vars[d] = 0.5 * (model.lo[d] + model.hi[d]);
+	for (item = at_list ? strtok_r(at_list, ",", &save) : NULL; item;
+	    item = strtok_r(NULL, ",", &save)) {
+		if ((eq = strchr(item, '=')) == NULL)
+			erk_usage("--at: NAME=X, not '%s'", item);
+		*eq = '\0';
+		for (d = 2; d < model.nvar; d++)
+			if (strcmp(model.name[d], item) == 0)
+				break;
+		if (d == model.nvar)
+			erk_usage("--at: '%s' is not a further variable of the "
+			    "model", item);
+		vars[d] = erk_parse_option_number("--at", eq + 1);
+	}
+	erk_no_input(e);
+	snprintf(tname, sizeof(tname), "%s_hat", model.target);
+	names[0] = model.name[0];
+	names[1] = model.name[1];
+	names[2] = tname;
+	erk_columns(e, names, 3);
+	for (i = 0; i < gridn[0]; i++) {
+		if (i > 0)
+			erk_blank(e);
+		vars[0] = model.lo[0] + (model.hi[0] - model.lo[0]) * i /
+		    (gridn[0] - 1);
+		for (j = 0; j < gridn[1]; j++) {
+			vars[1] = model.lo[1] + (model.hi[1] - model.lo[1]) *
+			    j / (gridn[1] - 1);
+			erk_num(e, 0, vars[0]);
+			erk_num(e, 1, vars[1]);
+			erk_num(e, 2, cheb_eval(&model, vars, &cl));
+			erk_row(e);
+		}
+	}
+	free(at_list);
+}
+
+/* Error sums per group, in the order the groups first appear. */
+struct group {
+	char *label;
+	size_t len;
+	double n, sse, sff, maxabs, clamped;
+};
+static struct group *groups;
+static size_t ngroups, last;
+
+static void
+add_group(const char *label, size_t len, double f, double y, int clamped)
+{
+	struct group *g;
+	double r = f - y;
+
+	if (last >= ngroups || groups[last].len != len ||
+	    memcmp(groups[last].label, label, len) != 0) {
+		for (last = 0; last < ngroups; last++)
+			if (groups[last].len == len &&
+			    memcmp(groups[last].label, label, len) == 0)
+				break;
+		if (last == ngroups) {
+			groups = xrealloc(groups, (ngroups + 1) *
+			    sizeof(*groups));
+			g = &groups[ngroups++];
+			memset(g, 0, sizeof(*g));
+			g->label = xmalloc(len + 1);
+			memcpy(g->label, label, len);
+			g->label[len] = '\0';
+			g->len = len;
+		}
+	}
+	g = &groups[last];
+	g->n++;
+	g->sse += r * r;
+	g->sff += f * f;
+	if (fabs(r) > g->maxabs)
+		g->maxabs = fabs(r);
+	g->clamped += clamped;
+}
+
+static void
+write_summary(struct erk *e)
+{
+	const char *names[] = { summary_by, "n", "rmse", "e", "max_abs",
+		"clamped" };
+	size_t i, off = summary_by ? 0 : 1;
+
+	erk_columns(e, names + off, 6 - off);
+	for (i = 0; i < ngroups; i++) {
+		struct group *g = &groups[i];
+
+		if (summary_by)
+			erk_str(e, 0, g->label);
+		erk_num(e, 1 - off, g->n);
+		erk_num(e, 2 - off, sqrt(g->sse / g->n));
+		erk_num(e, 3 - off, sqrt(g->sse / g->sff));
+		erk_num(e, 4 - off, g->maxabs);
+		erk_num(e, 5 - off, g->clamped);
+		erk_row(e);
+		free(g->label);
+	}
+	free(groups);
 }
