@@ -164,6 +164,8 @@ opt(int c, const char *arg)
 
 	switch (c) {
 	case OPT_LOOPS:
+		if (mode == MODE_GENERATE)
+			erk_usage("--loops and --generate exclude each other");
 		mode = MODE_LOOPS;
 		return 0;
 	case OPT_FORCE:
@@ -188,6 +190,8 @@ opt(int c, const char *arg)
 		if (i == sizeof(kinds) / sizeof(kinds[0]))
 			erk_usage("--generate: one of sine, triangle, random, "
 			    "not '%s'", arg);
+		if (mode == MODE_LOOPS)
+			erk_usage("--loops and --generate exclude each other");
 		mode = MODE_GENERATE;
 		motion.kind = (enum damper_motion_kind)i;
 		return 0;
@@ -329,6 +333,13 @@ main(int argc, char **argv)
 	if (par[P_PLATES].optset && !odd_count(par[P_PLATES].value))
 		erk_usage("--plates: an odd whole number >= 1, not '%s'",
 		    par[P_PLATES].arg);
+	/* what the options alone contradict, even with no input */
+	if (par[P_TAU_Y].optset && (par[P_ALPHA].optset ||
+	    par[P_BETA].optset))
+		erk_usage("tau_y and the power law (alpha, beta) exclude each "
+		    "other");
+	if (window > 0 && par[P_V].optset)
+		erk_usage("--window derives v from t and x: not with --v");
 	if (window > 0 || !par[P_V].optset)
 		erk_window(&e, window > 0 ? window : 1);
 	if (!erk_open(&e))
@@ -415,7 +426,7 @@ force_record(struct erk *e)
 		/* 0/0: with a yield stress the plug holds the plates */
 		if (d.tau_y > 0)
 			erk_str(e, O_RANGE, "static");
-	} else
+	} else if (s0.f != 0)	/* 0 when v underflows it: undefined */
 		erk_num(e, O_RANGE, s.f / s0.f);
 }
 

@@ -91,9 +91,6 @@ static int	opt(int, const char *);
 static void	declare(int, char **);
 static void	run_merge(int, char **);
 static int	default_threads(void);
-static const char *prescan(int, char **, const char *);
-static int	add_param(const char *, int, const char *);
-static int	dim_of(const char *);
 static char	**split(const char *, int *);
 static int	parse_count(const char *, const char *, long, long);
 static void	parse_ints(const char *, const char *, int *, int, int);
@@ -185,61 +182,6 @@ opt(int c, const char *arg)
 		return 0;
 	}
 	return -1;
-}
-
-/* The value of a long option, looked for before getopt runs. */
-static const char *
-prescan(int argc, char **argv, const char *longopt)
-{
-	size_t n = strlen(longopt);
-	int i;
-
-	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--") == 0)
-			break;
-		if (i + 1 < argc && strcmp(argv[i], longopt) == 0)
-			return argv[i + 1];
-		if (strncmp(argv[i], longopt, n) == 0 && argv[i][n] == '=')
-			return argv[i] + n + 1;
-	}
-	return NULL;
-}
-
-static int
-dim_of(const char *name)
-{
-	static const struct { const char *n; int d; } dims[] = {
-		{ "x", DIM_LENGTH }, { "v", DIM_VELOCITY }, { "a", DIM_ACCEL },
-		{ "f", DIM_FORCE }, { "E", DIM_FIELD }, { "I", DIM_CURRENT },
-		{ "u", DIM_VOLTAGE }, { "t", DIM_TIME },
-	};
-	size_t i;
-
-	for (i = 0; i < sizeof(dims) / sizeof(dims[0]); i++)
-		if (strcmp(dims[i].n, name) == 0)
-			return dims[i].d;
-	return DIM_ONE;
-}
-
-/* One parameter per distinct name. */
-static int
-add_param(const char *name, int flags, const char *help)
-{
-	size_t i;
-
-	for (i = 0; i < npar; i++)
-		if (strcmp(par[i].name, name) == 0) {
-			par[i].flags |= flags;
-			return (int)i;
-		}
-	if (npar == MAXPAR)
-		die("too many quantities");
-	par[npar].name = name;
-	par[npar].dim = dim_of(name);
-	par[npar].flags = flags | PAR_USED;
-	par[npar].def = NAN;
-	par[npar].help = help;
-	return (int)npar++;
 }
 
 /* a comma-separated list, each item non-empty */
@@ -442,8 +384,8 @@ declare(int argc, char **argv)
 	char **v;
 	int d, i;
 
-	vars = prescan(argc, argv, "--vars");
-	target = prescan(argc, argv, "--target");
+	vars = erk_prescan(argc, argv, NULL, "--vars");
+	target = erk_prescan(argc, argv, NULL, "--target");
 	for (i = 1; i < argc && target == NULL; i++)
 		if (strcmp(argv[i], "--inverse") == 0)
 			target = "E";
@@ -461,16 +403,20 @@ declare(int argc, char **argv)
 				erk_usage("--vars: %s twice", names[d]);
 		if (strcmp(names[d], target) == 0)
 			erk_usage("--vars: %s is the target", names[d]);
-		vpar[d] = add_param(names[d], 0, "a model variable");
+		vpar[d] = erk_param_add(par, &npar, MAXPAR,
+		    names[d], 0, "a model variable");
 		if (strcmp(names[d], "v") == 0)
 			derive = d;
 	}
 	free(v);
-	p_target = add_param(target, PAR_REQUIRED, "the target");
+	p_target = erk_param_add(par, &npar, MAXPAR,
+		    target, PAR_REQUIRED, "the target");
 	if (derive >= 0) {
-		p_t = add_param("t", 0, "time, to derive v when there is no v "
+		p_t = erk_param_add(par, &npar, MAXPAR,
+		    "t", 0, "time, to derive v when there is no v "
 		    "column");
-		p_x = add_param("x", 0, "displacement, to derive v");
+		p_x = erk_param_add(par, &npar, MAXPAR,
+		    "x", 0, "displacement, to derive v");
 	}
 }
 

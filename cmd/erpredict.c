@@ -35,6 +35,7 @@ static char *at_list;
 static int vpar[CHEB_MAXVAR];	/* its parameter */
 static int fvpar[CHEB_MAXVAR];	/* --forward's variables */
 static int p_target = -1, p_t = -1, p_x = -1, p_group = -1;
+static long nclamped;		/* records taken at the bounds */
 static int derive = -1;		/* the model variable derived from t, x */
 
 enum { OPT_MODEL = 'm', OPT_SUMMARY = 512, OPT_SUMMARY_BY, OPT_STRICT,
@@ -79,12 +80,10 @@ static const char options_help[] =
 "                        (default: the model's own window, else 1)\n";
 
 static int	opt(int, const char *);
-static const char *prescan(int, char **, const char *, const char *);
 static void	load(const char *, struct cheb_model *);
-static int	add_param(const char *, int, const char *);
-static int	dim_of(const char *);
 static void	setup(void);
 static void	predict(struct erk *);
+static int	out_of_bounds(struct erk *, const double *);
 static void	inverse(struct erk *);
 static void	grid(struct erk *);
 static double	force_gap(double, void *);
@@ -118,14 +117,18 @@ opt(int c, const char *arg)
 
 	switch (c) {
 	case OPT_MODEL:
-		return 0;	/* read before the options (prescan) */
 	case OPT_FORWARD:
+	case OPT_SUMMARY_BY:
+		/* these were read before the options (erk_prescan), which
+		   knows only their full names */
+		if (arg != (c == OPT_MODEL ? model_path : c == OPT_FORWARD ?
+		    fwd_path : summary_by))
+			erk_usage("write -m/--model, --forward and --summary-by "
+			    "in full");
+		summary |= c == OPT_SUMMARY_BY;
 		return 0;
 	case OPT_SUMMARY:
 		summary = 1;
-		return 0;
-	case OPT_SUMMARY_BY:
-		summary = 1;	/* the column was read by prescan */
 		return 0;
 	case OPT_STRICT:
 		strict_bounds = 1;
@@ -162,32 +165,6 @@ opt(int c, const char *arg)
 	return -1;
 }
 
-/*
- * The quantities are the model's variables, so the model is read before
- * the options are parsed: find -m FILE (and --forward FILE, and the
- * --summary-by column, a quantity too) first.
- */
-static const char *
-prescan(int argc, char **argv, const char *shortopt, const char *longopt)
-{
-	size_t n = strlen(longopt);
-	int i;
-
-	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--") == 0)
-			break;
-		if (i + 1 < argc && (strcmp(argv[i], longopt) == 0 ||
-		    (shortopt && strcmp(argv[i], shortopt) == 0)))
-			return argv[i + 1];
-		if (strncmp(argv[i], longopt, n) == 0 && argv[i][n] == '=')
-			return argv[i] + n + 1;
-		if (shortopt && strncmp(argv[i], shortopt, 2) == 0 &&
-		    argv[i][2] != '\0' && argv[i][1] != '-')
-			return argv[i] + 2;
-	}
-	return NULL;
-}
-
 static void
 load(const char *path, struct cheb_model *m)
 {
@@ -202,43 +179,6 @@ load(const char *path, struct cheb_model *m)
 }
 
 /* units of the canonical names a model's variables usually have */
-static int
-dim_of(const char *name)
-{
-	static const struct { const char *n; int d; } dims[] = {
-		{ "x", DIM_LENGTH }, { "v", DIM_VELOCITY }, { "a", DIM_ACCEL },
-		{ "f", DIM_FORCE }, { "E", DIM_FIELD }, { "I", DIM_CURRENT },
-		{ "u", DIM_VOLTAGE }, { "t", DIM_TIME },
-	};
-	size_t i;
-
-	for (i = 0; i < sizeof(dims) / sizeof(dims[0]); i++)
-		if (strcmp(dims[i].n, name) == 0)
-			return dims[i].d;
-	return DIM_ONE;
-}
-
-/* One parameter per distinct name. */
-static int
-add_param(const char *name, int flags, const char *help)
-{
-	size_t i;
-
-	for (i = 0; i < npar; i++)
-		if (strcmp(par[i].name, name) == 0) {
-			par[i].flags |= flags;
-			return (int)i;
-		}
-	if (npar == MAXPAR)
-		die("too many quantities");
-	par[npar].name = name;
-	par[npar].dim = dim_of(name);
-	par[npar].flags = flags | PAR_USED;
-	par[npar].def = NAN;
-	par[npar].help = help;
-	return (int)npar++;
-}
-
 /* The quantities this run reads. */
 static void
 setup(void)
@@ -246,15 +186,18 @@ setup(void)
 	int d;
 
 	for (d = 0; d < model.nvar; d++) {
-		vpar[d] = add_param(model.name[d], 0, "a model variable");
+		vpar[d] = erk_param_add(par, &npar, MAXPAR,
+		    model.name[d], 0, "a model variable");
 		if (strcmp(model.name[d], "v") == 0 ||
 		    strcmp(model.name[d], model.derived) == 0)
 			derive = d;
 	}
 	if (derive >= 0) {
-		p_t = add_param(model.dt[0] ? model.dt : "t", PAR_NOOPTION,
+		p_t = erk_param_add(par, &npar, MAXPAR,
+		    model.dt[0] ? model.dt : "t", PAR_NOOPTION,
 		    "time, to derive v when there is no v column");
-		p_x = add_param(model.dx[0] ? model.dx : "x", PAR_NOOPTION,
+		p_x = erk_param_add(par, &npar, MAXPAR,
+		    model.dx[0] ? model.dx : "x", PAR_NOOPTION,
 		    "displacement, to derive v");
 		if (model.dwindow > 0)
 			window = model.dwindow;
@@ -262,13 +205,16 @@ setup(void)
 	if (fwd_path) {
 		for (d = 0; d < fwd.nvar; d++)
 			fvpar[d] = strcmp(fwd.name[d], model.target) == 0 ? -1 :
-			    add_param(fwd.name[d], 0, "a forward model "
+			    erk_param_add(par, &npar, MAXPAR,
+		    fwd.name[d], 0, "a forward model "
 			    "variable");
 	} else
-		p_target = add_param(model.target, 0,
+		p_target = erk_param_add(par, &npar, MAXPAR,
+		    model.target, 0,
 		    "the measured target (for residuals and summaries)");
 	if (summary_by)
-		p_group = add_param(summary_by, PAR_NOOPTION | PAR_NONFINITE,
+		p_group = erk_param_add(par, &npar, MAXPAR,
+		    summary_by, PAR_NOOPTION | PAR_NONFINITE,
 		    "the column that groups the summaries");
 }
 
@@ -282,9 +228,9 @@ main(int argc, char **argv)
 	int d;
 
 	progname = "erpredict";
-	model_path = prescan(argc, argv, "-m", "--model");
-	fwd_path = prescan(argc, argv, NULL, "--forward");
-	summary_by = prescan(argc, argv, NULL, "--summary-by");
+	model_path = erk_prescan(argc, argv, "-m", "--model");
+	fwd_path = erk_prescan(argc, argv, NULL, "--forward");
+	summary_by = erk_prescan(argc, argv, NULL, "--summary-by");
 	if (model_path)
 		load(model_path, &model);
 	if (fwd_path)
@@ -295,6 +241,9 @@ main(int argc, char **argv)
 	erk_init(&e, &spec, argc, argv);
 	if (model_path == NULL)
 		erk_usage("-m MODEL is needed");
+	if (fwd_path && (summary || gridn[0]))
+		erk_usage("--forward (the inverse) goes with neither --summary "
+		    "nor --grid");
 	if (fwd_path) {
 		for (d = 0; d < fwd.nvar; d++)
 			if (fvpar[d] < 0)
@@ -334,6 +283,8 @@ main(int argc, char **argv)
 		    model.name[derive], par[p_t].name, par[p_x].name);
 	if (summary && !erk_have(&par[p_target]))
 		die("--summary needs the measured %s column", model.target);
+	if (p_group >= 0 && !erk_have(&par[p_group]))
+		die("missing column %s (--summary-by)", summary_by);
 	snprintf(name[0], sizeof(name[0]), "%s_hat", model.target);
 	snprintf(name[1], sizeof(name[1]), "%s_%s", model.target,
 	    fwd_path ? "clamp" : "res");
@@ -350,6 +301,9 @@ main(int argc, char **argv)
 	}
 	if (summary)
 		write_summary(&e);
+	else if (nclamped > 0)
+		warnx("%ld record%s outside the model's bounds, taken at the "
+		    "bounds", nclamped, nclamped == 1 ? "" : "s");
 	return erk_close(&e);
 }
 
@@ -360,6 +314,31 @@ get_var(struct erk *e, int d)
 	if (d == derive && !erk_have(&par[vpar[d]]))
 		return erk_velocity(e, &par[p_t], &par[p_x], window);
 	return erk_get(e, &par[vpar[d]]);
+}
+
+/*
+ * A record outside the model's bounds: taken at the bound and counted, or
+ * with --strict-bounds an error naming the first variable outside (then
+ * returns 1).
+ */
+static int
+out_of_bounds(struct erk *e, const double *vars)
+{
+	double x;
+	int d;
+
+	if (!strict_bounds) {
+		nclamped++;
+		return 0;
+	}
+	for (d = 0; d < model.nvar - 1; d++) {
+		x = d == model.absvar ? fabs(vars[d]) : vars[d];
+		if (!(x >= model.lo[d] && x <= model.hi[d]))
+			break;
+	}
+	erk_fail(e, &par[vpar[d]], "outside the model's bounds [%g, %g]",
+	    model.lo[d], model.hi[d]);
+	return 1;
 }
 
 static void
@@ -377,14 +356,8 @@ predict(struct erk *e)
 	if (erk_failed(e))
 		return;
 	y = cheb_eval(&model, vars, &clamped);
-	if (clamped && strict_bounds) {
-		for (d = 0; d < model.nvar - 1; d++)
-			if (!(vars[d] >= model.lo[d] && vars[d] <= model.hi[d]))
-				break;
-		erk_fail(e, &par[vpar[d]], "outside the model's bounds "
-		    "[%g, %g]", model.lo[d], model.hi[d]);
+	if (clamped && out_of_bounds(e, vars))
 		return;
-	}
 	if (!summary) {
 		erk_num(e, 0, y);
 		if (!isnan(f))
@@ -406,7 +379,7 @@ static void
 inverse(struct erk *e)
 {
 	double iv[CHEB_MAXVAR], fv[CHEB_MAXVAR], E, flo, fhi, fw;
-	int d, fe = -1, cl;
+	int d, fe = -1, cl, reachable;
 	const char *status = "none";
 
 	for (d = 0; d < model.nvar; d++)
@@ -428,38 +401,43 @@ inverse(struct erk *e)
 		return;
 	fw = model.absvar >= 0 ? fabs(iv[model.absvar]) : NAN;
 	E = cheb_eval(&model, iv, &cl);
-	if (fe >= 0 && !isnan(fw)) {
+	if (cl && out_of_bounds(e, iv))
+		return;
+	reachable = fe >= 0 && !isnan(fw);
+	if (reachable) {
 		fv[fe] = emin;
 		flo = fabs(cheb_eval(&fwd, fv, &cl));
 		fv[fe] = emax;
 		fhi = fabs(cheb_eval(&fwd, fv, &cl));
+		if (cl && out_of_bounds(e, iv))
+			return;
 		if (fw <= flo) {
 			E = emin;
 			status = "emin";
+			reachable = 0;
 		} else if (fw >= fhi) {
 			E = emax;
 			status = "emax";
+			reachable = 0;
 		}
 	}
-	if (E < emin) {
-		E = emin;
-		status = "emin";
-	} else if (E > emax) {
-		E = emax;
-		status = "emax";
-	}
-	if (refine && strcmp(status, "none") == 0 && fe >= 0) {
+	if (refine && reachable) {
+		/* |f(emin)| < |f| < |f(emax)|: a root is bracketed, whatever
+		   the inverse model said */
 		struct gap g = { fv, fe, fw };
-		double fa, fb, x;
+		double x;
 
-		fa = force_gap(emin, &g);
-		fb = force_gap(emax, &g);
-		/* the forward model is not monotone in E here: keep E */
-		if (fa <= 0 && fb >= 0 && root_brent_fab(force_gap, &g, emin,
-		    fa, emax, fb, 0, 200, &x) == ROOT_OK)
+		if (root_brent_fab(force_gap, &g, emin, flo - fw, emax,
+		    fhi - fw, 0, 200, &x) == ROOT_OK)
 			E = x;
 		else
-			status = "not-monotone";
+			status = "no-root";
+	} else if (strcmp(status, "none") == 0 && E < emin) {
+		E = emin;
+		status = "emin";
+	} else if (strcmp(status, "none") == 0 && E > emax) {
+		E = emax;
+		status = "emax";
 	}
 	erk_num(e, 0, E);
 	erk_str(e, 1, status);
@@ -578,11 +556,11 @@ write_summary(struct erk *e)
 
 		if (summary_by)
 			erk_str(e, 0, g->label);
-		erk_num(e, 1 - off, g->n);
+		erk_count(e, 1 - off, g->n);
 		erk_num(e, 2 - off, sqrt(g->sse / g->n));
 		erk_num(e, 3 - off, sqrt(g->sse / g->sff));
 		erk_num(e, 4 - off, g->maxabs);
-		erk_num(e, 5 - off, g->clamped);
+		erk_count(e, 5 - off, g->clamped);
 		erk_row(e);
 		free(g->label);
 	}

@@ -87,6 +87,8 @@ static void	bad_option(const struct option *, const char *)
 		    __attribute__((noreturn));
 static void	check_value(const struct erk_param *);
 static int	close_stdout(void);
+static void	check_results(struct erk *);
+static size_t	utf8_len(const unsigned char *, size_t);
 
 void
 erk_usage(const char *fmt, ...)
@@ -1014,6 +1016,14 @@ erk_num(struct erk *e, size_t i, double x)
 	e->cells[i].x = x;
 }
 
+/* A count: a whole number, never rounded by -p. */
+void
+erk_count(struct erk *e, size_t i, double n)
+{
+	e->cells[i].kind = CELL_COUNT;
+	e->cells[i].x = n;
+}
+
 /* A number, or an empty field where the value is not defined (NaN). */
 void
 erk_num_or_empty(struct erk *e, size_t i, double x)
@@ -1034,6 +1044,12 @@ put_cell(struct erk *e, const struct erk_cell *c)
 {
 	if (c->kind == CELL_NUM)
 		rec_put_num(&e->out, c->x);
+	else if (c->kind == CELL_COUNT) {
+		char b[32];
+
+		snprintf(b, sizeof(b), "%.0f", c->x);
+		rec_put(&e->out, b, strlen(b));
+	}
 	else if (c->kind == CELL_STR)
 		rec_put_field(&e->out, c->s, strlen(c->s));
 }
@@ -1130,9 +1146,33 @@ erk_blank(struct erk *e)
 	rec_eol(&e->out);
 }
 
+/* A result that overflowed, or NaN, is an error, never a number. */
+static void
+check_results(struct erk *e)
+{
+	size_t i;
+	double x;
+
+	for (i = 0; i < e->nout; i++) {
+		x = e->cells[i].x;
+		if (e->cells[i].kind != CELL_NUM || e->onames[i] == NULL ||
+		    isfinite(x))
+			continue;
+		if (isnan(x))
+			erk_fail(e, NULL, "result %s not defined (nan)",
+			    e->onames[i]);
+		else
+			erk_fail(e, NULL, "result %s out of range (%s)",
+			    e->onames[i], x > 0 ? "inf" : "-inf");
+		return;
+	}
+}
+
 void
 erk_emit(struct erk *e)
 {
+	if (!e->failed && !e->rowsout && !e->readonly)
+		check_results(e);
 	if (e->failed) {
 		if (!e->keep_going) {
 			rec_flush(&e->out);
@@ -1185,11 +1225,49 @@ erk_close(struct erk *e)
 	return e->nbad > 0;
 }
 
-/* A value for a message: quoted, control bytes escaped, long ones cut. */
+/*
+ * The length of the valid UTF-8 character at s (at most n bytes), or 0
+ * for a byte that does not start one (overlong forms, surrogates and
+ * code points above U+10FFFF included).
+ */
+static size_t
+utf8_len(const unsigned char *s, size_t n)
+{
+	size_t len, i;
+	unsigned char lo = 0x80, hi = 0xbf;
+
+	if (s[0] >= 0xc2 && s[0] <= 0xdf)
+		len = 2;
+	else if (s[0] >= 0xe0 && s[0] <= 0xef) {
+		len = 3;
+		if (s[0] == 0xe0)
+			lo = 0xa0;
+		else if (s[0] == 0xed)
+			hi = 0x9f;
+	} else if (s[0] >= 0xf0 && s[0] <= 0xf4) {
+		len = 4;
+		if (s[0] == 0xf0)
+			lo = 0x90;
+		else if (s[0] == 0xf4)
+			hi = 0x8f;
+	} else
+		return 0;
+	if (n < len || s[1] < lo || s[1] > hi)
+		return 0;
+	for (i = 2; i < len; i++)
+		if (s[i] < 0x80 || s[i] > 0xbf)
+			return 0;
+	return len;
+}
+
+/*
+ * A value for a message: quoted, control bytes and bytes that are not
+ * UTF-8 escaped, long ones cut.
+ */
 void
 erk_quote(char *buf, size_t size, const char *s, size_t n)
 {
-	size_t i, o = 0, lim = size > 12 ? size - 12 : 0;
+	size_t i, k, o = 0, lim = size > 12 ? size - 12 : 0;
 	unsigned char c;
 
 	buf[o++] = '"';
@@ -1198,12 +1276,60 @@ erk_quote(char *buf, size_t size, const char *s, size_t n)
 		if (c == '"' || c == '\\') {
 			buf[o++] = '\\';
 			buf[o++] = (char)c;
-		} else if (c < 0x20 || c == 0x7f)
+		} else if (c < 0x20 || c == 0x7f || (c >= 0x80 &&
+		    (k = utf8_len((const unsigned char *)s + i, n - i)) == 0))
 			o += (size_t)snprintf(buf + o, size - o, "\\x%02x", c);
-		else
+		else if (c >= 0x80) {	/* a whole UTF-8 character */
+			memcpy(buf + o, s + i, k);
+			o += k;
+			i += k - 1;
+		} else
 			buf[o++] = (char)c;
 	}
 	if (i < n)
 		o += (size_t)snprintf(buf + o, size - o, "...");
 	snprintf(buf + o, size - o, "\"");
+}
+
+const char *
+erk_prescan(int argc, char **argv, const char *shortopt, const char *longopt)
+{
+	size_t n = strlen(longopt);
+	int i;
+
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--") == 0)
+			break;
+		if (i + 1 < argc && (strcmp(argv[i], longopt) == 0 ||
+		    (shortopt && strcmp(argv[i], shortopt) == 0)))
+			return argv[i + 1];
+		if (strncmp(argv[i], longopt, n) == 0 && argv[i][n] == '=')
+			return argv[i] + n + 1;
+		if (shortopt && strncmp(argv[i], shortopt, 2) == 0 &&
+		    argv[i][2] != '\0' && argv[i][1] != '-')
+			return argv[i] + 2;
+	}
+	return NULL;
+}
+
+int
+erk_param_add(struct erk_param *par, size_t *npar, size_t max,
+    const char *name, int flags, const char *help)
+{
+	size_t i;
+
+	for (i = 0; i < *npar; i++)
+		if (strcmp(par[i].name, name) == 0) {
+			par[i].flags |= flags;
+			return (int)i;
+		}
+	if (*npar == max)
+		die("too many quantities");
+	memset(&par[*npar], 0, sizeof(par[0]));
+	par[*npar].name = name;
+	par[*npar].dim = dim_of_name(name);
+	par[*npar].flags = flags | PAR_USED;
+	par[*npar].def = NAN;
+	par[*npar].help = help;
+	return (int)(*npar)++;
 }

@@ -69,7 +69,7 @@ struct erk_spec {
 	int (*opt)(int c, const char *arg);
 };
 
-enum { CELL_EMPTY, CELL_NUM, CELL_STR };
+enum { CELL_EMPTY, CELL_NUM, CELL_STR, CELL_COUNT };
 
 /* a record kept for windowed access, with the lines that came before it */
 struct erk_slot {
@@ -142,6 +142,7 @@ int	erk_failed(const struct erk *);
 long	erk_line(const struct erk *);
 void	erk_num(struct erk *, size_t, double);
 void	erk_num_or_empty(struct erk *, size_t, double);
+void	erk_count(struct erk *, size_t, double);
 void	erk_row(struct erk *);
 void	erk_record_row(struct erk *);
 void	erk_blank(struct erk *);
@@ -149,6 +150,17 @@ void	erk_str(struct erk *, size_t, const char *);
 void	erk_emit(struct erk *);
 int	erk_close(struct erk *);
 void	erk_quote(char *, size_t, const char *, size_t);
+
+/*
+ * Programs whose quantities depend on their options (erfit --vars, the
+ * model of erpredict): the value of an option looked for before erk_init
+ * parses them (shortopt may be NULL), and a parameter added to a table by
+ * name (one per distinct name; its unit from its canonical name).
+ */
+const char *erk_prescan(int argc, char **argv, const char *shortopt,
+	    const char *longopt);
+int	erk_param_add(struct erk_param *par, size_t *npar, size_t max,
+	    const char *name, int flags, const char *help);
 
 /*
  * Reading only (erfit, erident, erdamp --loops): set e.readonly before

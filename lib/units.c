@@ -97,3 +97,26 @@ dim_units(int dim, char *buf, int size)
 			    n ? ", " : "", units[i].name);
 	return buf;
 }
+
+int
+dim_of_name(const char *name)
+{
+	static const struct { const char *n; int d; } names[] = {
+		{ "Q", DIM_FLOW }, { "Qi", DIM_FLOW }, { "Qo", DIM_FLOW },
+		{ "U", DIM_VELOCITY }, { "U0", DIM_VELOCITY },
+		{ "tau_y", DIM_PRESSURE }, { "eta", DIM_VISCOSITY },
+		{ "rho", DIM_DENSITY }, { "h", DIM_LENGTH }, { "b", DIM_LENGTH },
+		{ "l", DIM_LENGTH }, { "hi", DIM_LENGTH }, { "ho", DIM_LENGTH },
+		{ "thick", DIM_LENGTH }, { "dpdx", DIM_PGRAD },
+		{ "dp", DIM_PRESSURE }, { "t", DIM_TIME }, { "x", DIM_LENGTH },
+		{ "v", DIM_VELOCITY }, { "a", DIM_ACCEL }, { "E", DIM_FIELD },
+		{ "I", DIM_CURRENT }, { "u", DIM_VOLTAGE }, { "f", DIM_FORCE },
+		{ "alpha", DIM_PRESSURE },
+	};
+	size_t i;
+
+	for (i = 0; i < sizeof(names) / sizeof(names[0]); i++)
+		if (strcmp(names[i].n, name) == 0)
+			return names[i].d;
+	return DIM_ONE;
+}

@@ -34,6 +34,8 @@ const char	*dim_unit(int dim);
  * dimension.
  */
 int	unit_scale(int dim, const char *unit, double *scale);
+/* The dimension of a canonical column name (DESIGN.md), DIM_ONE if none */
+int	dim_of_name(const char *name);
 /* The units accepted for a dimension, comma-separated, for messages. */
 const char	*dim_units(int dim, char *buf, int size);
 
