@@ -33,7 +33,8 @@ all: $(BINS) bin-links
 bin-links: $(BINS)
 	@mkdir -p bin
 	@if [ "$(B)" = obj ]; then for p in $(PROGS); do \
-		cp -f $(B)/bin/$$p bin/$$p; done; fi
+		cmp -s $(B)/bin/$$p bin/$$p || cp -f $(B)/bin/$$p bin/$$p; \
+		done; fi
 
 $(B)/lib/%.o: lib/%.c lib/*.h
 	@mkdir -p $(@D)
@@ -75,12 +76,17 @@ check: all
 	@$(MAKE) -s run-tests B=obj-san OPT='-O1 -fno-omit-frame-pointer' \
 		CFLAGS_SAN=1 CC='$(CC) -fsanitize=address,undefined -fno-sanitize-recover=all'
 	@sh tests/lint-man.sh
+	@sh scripts/check-figures.sh obj/bin
 
 bench: all $(B)/tests/reprint
 	@sh scripts/bench.sh $(B)
 
 demo: all
 	@sh scripts/demo.sh
+
+# The batch report: figures, models, predictions and metrics in report/.
+report: all
+	@$(MAKE) -f scripts/report.mk report
 
 install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(MANPREFIX)/man7
@@ -97,6 +103,7 @@ uninstall:
 	rm -f $(DESTDIR)$(MANPREFIX)/man7/erkit.7
 
 clean:
-	rm -rf obj obj-san bin
+	rm -rf obj obj-san bin report demo-out
 
-.PHONY: all bin-links build-tests run-tests check bench demo install uninstall clean
+.PHONY: all bin-links build-tests run-tests check bench demo report install \
+	uninstall clean

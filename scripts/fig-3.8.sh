@@ -6,15 +6,15 @@
 # h^2/eta and t_0.99 (field-off series, n = 50), erflow the dynamic range
 # P; the joined table Q, h, t_hat, t_0.99, P goes to stdout, one block per
 # flow rate (two blank lines between, gnuplot's "index"; both programs
-# pass blank lines through in place).  With gnuplot
-# installed it also draws P against t_hat into PNG (default fig-3.8.png).
-# Usage: sh scripts/fig-3.8.sh [PNG] > table.csv
+# pass blank lines through in place).  With a PNG or SVG name, and gnuplot
+# installed, it also draws P against t_hat there (scripts/fig-3.8.gp).
+# Usage: sh scripts/fig-3.8.sh [PNG|SVG] > table.csv
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
-PATH=$top/bin:$PATH
-png=${1:-fig-3.8.png}
-tmp=$(mktemp "${TMPDIR:-/tmp}/fig-3.8.XXXXXX")
-trap 'rm -f "$tmp"' EXIT INT TERM
+PATH=${ERKIT_BIN:-$top/bin}:$PATH
+out=${1:-}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/fig-3.8.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT INT TERM
 
 awk 'BEGIN {
 	print "Q,h"
@@ -32,16 +32,13 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
 	print "Q,h,t_hat,t_0.99,P"; next }
 	$0 == "" { print; next }
 	{ print $c["Q"] "," $c["h"] "," $c["t_hat"] "," $c["t_0.99"] "," $c["P"] }' |
-tee "$tmp"
+tee "$tmp/fig-3.8.csv"
 
-if command -v gnuplot >/dev/null 2>&1; then
-	gnuplot -e "set terminal pngcairo noenhanced size 800,560; set output '$png';
-		set datafile separator ','; set logscale xy; set grid;
-		set key top left; set xlabel 't_hat = rho h^2/eta (s)';
-		set ylabel 'dynamic range P';
-		set title 'Figure 3.8: P against t_hat, h = 0.5-5 mm, tau_y = 1 kPa, b = 0.1 m';
-		plot for [i=0:2] '$tmp' index i using 3:5 \
-		with linespoints title sprintf('Q = 1e-%d m^3/s', 6 - i)" \
-		2>/dev/null && echo "fig-3.8: wrote $png" >&2
+if [ -n "$out" ]; then
+	if command -v "${GNUPLOT:-gnuplot}" >/dev/null 2>&1; then
+		sh "$top/scripts/plot.sh" "$top/scripts/fig-3.8.gp" "$tmp" "$out" &&
+			echo "fig-3.8: wrote $out" >&2
+	else
+		echo "fig-3.8: gnuplot not found; no $out" >&2
+	fi
 fi
-exit 0
