@@ -22,6 +22,6 @@ m=$(best 1 "mawk -F, -v model=$tmp/pred.model '
 		for (k = 2; k <= 11; k++) T[d, k] = 2 * u * T[d, k - 1] - T[d, k - 2] }
 	  s = 0; for (q = 1; q <= n; q++) s += c[q] * T[1, ii[q]] * T[2, jj[q]] * T[3, kk[q]]
 	  printf \"%s,%.17g\\n\", \$0, s }' $tmp/pred20k.csv")
-e=$(best 3 "erpredict -m $tmp/pred.model <$tmp/pred.csv")
+e=$(best 3 "erpredict -m $tmp/pred.model <$tmp/pred.csv 2>/dev/null")
 ms=$(echo "$m" | awk '{ printf "%.3f", $1 * 50 }')
 echo "erpredict: 1e6 predictions, degree 11,11,4: erpredict ${e} s ($(echo "$e" | awk '{ printf "%.0f", 1e6 / $1 }') records/s), mawk ${m} s for 20,000 (${ms} s scaled to 1e6): erpredict is $(ratio "$ms" "$e")x mawk's speed"
