@@ -30,7 +30,6 @@ static size_t	find_group(const char *, size_t);
 static size_t	find_field(size_t, double);
 static void	free_groups(void);
 static void	rheo_rows(struct erk *);
-static void	put_count(struct erk *, size_t, long);
 
 enum { OPT_WINDOW = 512, OPT_STEP, OPT_METHOD, OPT_RATE_MIN, OPT_RATE_MAX,
 	OPT_YIELD, OPT_POWER, OPT_BY, OPT_DEADBAND };
@@ -346,16 +345,6 @@ main(int argc, char **argv)
 	erk_usage("unknown mode '%s': duct, rheometer or device", argv[1]);
 }
 
-/* a count or record number, whole, whatever -p says */
-static void
-put_count(struct erk *e, size_t col, long n)
-{
-	static char buf[NDO][24];
-
-	snprintf(buf[col % NDO], sizeof(buf[0]), "%ld", n);
-	erk_str(e, col, buf[col % NDO]);
-}
-
 /* ---- duct ---- */
 
 static int
@@ -421,8 +410,8 @@ duct_window(struct erk *e, size_t n)
 	size_t k;
 
 	duct_fit(wrec, n, method, &f);
-	put_count(e, DO_IF, wnum[0]);
-	put_count(e, DO_IL, wnum[n - 1]);
+	erk_count(e, DO_IF, wnum[0]);
+	erk_count(e, DO_IL, wnum[n - 1]);
 	if (have_t) {
 		erk_num(e, DO_TF, wt[0]);
 		erk_num(e, DO_TL, wt[n - 1]);
@@ -432,7 +421,7 @@ duct_window(struct erk *e, size_t n)
 	erk_num_or_empty(e, DO_SETAU, f.se_tau_y);
 	erk_num_or_empty(e, DO_SEETA, f.se_eta);
 	erk_num_or_empty(e, DO_RMS, f.rms);
-	put_count(e, DO_N, (long)f.nused);
+	erk_count(e, DO_N, (long)f.nused);
 	erk_str(e, DO_STATUS, duct_status_name(f.status));
 	erk_row(e);
 	if ((size_t)step >= n) {
@@ -532,7 +521,7 @@ rheo_rows(struct erk *e)
 			erk_num_or_empty(e, RO_TAU, b.tau_y);
 			erk_num_or_empty(e, RO_ETA, b.eta);
 			erk_num_or_empty(e, RO_R2, b.r2);
-			put_count(e, RO_N, b.n);
+			erk_count(e, RO_N, b.n);
 			erk_str(e, RO_STATUS, r == IDENT_OK ? "ok" :
 			    ident_strerror(r));
 			erk_row(e);
@@ -546,7 +535,7 @@ rheo_rows(struct erk *e)
 		erk_num_or_empty(e, PO_SEA, p.se_alpha);
 		erk_num_or_empty(e, PO_SEB, p.se_beta);
 		erk_num_or_empty(e, PO_R2, p.r2);
-		put_count(e, PO_N, (long)p.n);
+		erk_count(e, PO_N, (long)p.n);
 		erk_str(e, PO_STATUS, r == IDENT_OK ? "ok" : ident_strerror(r));
 		erk_row(e);
 	}
@@ -634,7 +623,7 @@ run_device(int argc, char **argv)
 		erk_num_or_empty(&e, VO_C, d.c);
 		erk_num_or_empty(&e, VO_OFF, d.f_offset);
 		erk_num_or_empty(&e, VO_R2, d.r2);
-		put_count(&e, VO_N, d.n);
+		erk_count(&e, VO_N, d.n);
 		erk_str(&e, VO_STATUS, r == IDENT_OK ? "ok" :
 		    ident_strerror(r));
 		erk_row(&e);
