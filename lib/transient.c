@@ -67,6 +67,9 @@ tr_strerror(int r)
 		return "the iteration did not converge";
 	case TR_ESTEP:
 		return "Newton's method failed at the smallest time step";
+	case TR_ESTEPS:
+		return "more than 1e6 time steps since the last record (the "
+		    "iteration bound)";
 	}
 	return "unknown error";
 }
@@ -873,6 +876,7 @@ tr_fd_advance(struct tr_fd *fd, const struct tr_drive *d)
 {
 	struct span sp;
 	double dt, err, fac, dtmin;
+	long nstep = 0;
 	int r, truncated;
 
 	if (!(d->t1 > fd->t) || !isfinite(d->t1) || !isfinite(d->x1) ||
@@ -898,6 +902,8 @@ tr_fd_advance(struct tr_fd *fd, const struct tr_drive *d)
 	if (!(fd->dt > 0) || !isfinite(fd->dt))
 		fd->dt = 1e-4 * tr_t_hat(fd->rho, fd->h, fd->eta);
 	while (fd->t < d->t1) {
+		if (++nstep > TR_MAXSTEPS)
+			return TR_ESTEPS;
 		dt = fmax(fd->dt, dtmin);
 		truncated = 0;
 		if (fd->t + dt >= d->t1) {

@@ -29,11 +29,14 @@ enum tr_err {
 			   too close to 0 for the accuracy asked) */
 	TR_ENOCONV,	/* an iteration did not converge (the finite-
 			   difference step, or a crossing-time bracket) */
-	TR_ESTEP	/* Newton's method failed even at the smallest time
+	TR_ESTEP,	/* Newton's method failed even at the smallest time
 			   step (an input history the solver cannot follow) */
+	TR_ESTEPS	/* more than TR_MAXSTEPS time steps from one record
+			   to the next */
 };
 
 #define TR_MAXTERMS	1000000L
+#define TR_MAXSTEPS	1000000L
 
 /* start profiles u0(s) / U0, even in s, zero at the walls */
 enum tr_start_kind {
@@ -233,7 +236,7 @@ void	tr_fd_set(struct tr_fd *, double t, double (*f)(double, void *),
  * Advance to d->t1 with Q or p' and tau_y linear in time from their values
  * at the current t (the state's Q or dpdx, and tau_y) to those at t1.
  * Sets the state at t1: u, and dpdx and Q (the prescribed one exactly).
- * TR_OK, TR_EDOMAIN, TR_ENOCONV or TR_ESTEP.
+ * TR_OK, TR_EDOMAIN, TR_ENOCONV, TR_ESTEP or TR_ESTEPS.
  */
 int	tr_fd_advance(struct tr_fd *, const struct tr_drive *);
 
