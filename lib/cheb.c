@@ -88,6 +88,7 @@ static int	lerr(char *, size_t, const struct lines *, const char *, ...)
 static int	parse_num(const char *, double *);
 static int	parse_int(const char *, int, int, int *);
 static double	*number_key(struct cheb_model *, const char *);
+static unsigned	key_bit(const char *);
 static int	header_line(struct lines *, struct cheb_model *, unsigned *,
 		    char *, size_t);
 static int	header_done(const struct lines *, const struct cheb_model *,
@@ -484,12 +485,15 @@ header_line(struct lines *l, struct cheb_model *m, unsigned *seen,
     char *err, size_t esz)
 {
 	const char *key;
-	int d, n = l->ntok - 2, i;
+	int d, n = l->ntok - 2, i, j;
+	unsigned bit;
 	double x, *xp;
 
 	if (l->ntok < 2)
 		return 0;
 	key = l->tok[1];
+	if ((bit = key_bit(key)) != 0 && (*seen & bit))
+		return lerr(err, esz, l, "'# %s' given twice", key);
 	if (strcmp(key, "target") == 0) {
 		if (n != 1 || strlen(l->tok[2]) >= CHEB_NAMESZ)
 			return lerr(err, esz, l, "target: expected one name");
@@ -503,6 +507,13 @@ header_line(struct lines *l, struct cheb_model *m, unsigned *seen,
 			if (strlen(l->tok[2 + d]) >= CHEB_NAMESZ)
 				return lerr(err, esz, l, "variables: name too "
 				    "long");
+			if (strcmp(l->tok[2 + d], "-") == 0)
+				return lerr(err, esz, l, "variables: '-' is "
+				    "not a name (it means none)");
+			for (j = 0; j < d; j++)
+				if (strcmp(l->tok[2 + d], m->name[j]) == 0)
+					return lerr(err, esz, l, "variables: %s "
+					    "twice", m->name[j]);
 			strcpy(m->name[d], l->tok[2 + d]);
 		}
 		m->nvar = n;
@@ -597,6 +608,25 @@ header_line(struct lines *l, struct cheb_model *m, unsigned *seen,
 	return 0;
 }
 
+/* The bit of a header key that may appear once, or 0. */
+static unsigned
+key_bit(const char *key)
+{
+	static const struct { const char *k; unsigned b; } keys[] = {
+		{ "target", K_TARGET }, { "variables", K_VARS },
+		{ "absolute", K_ABS }, { "lower", K_LOWER },
+		{ "upper", K_UPPER }, { "degree", K_DEGREE },
+		{ "method", K_METHOD }, { "nodes", K_NODES },
+		{ "power", K_POWER },
+	};
+	size_t i;
+
+	for (i = 0; i < sizeof(keys) / sizeof(keys[0]); i++)
+		if (strcmp(keys[i].k, key) == 0)
+			return keys[i].b;
+	return 0;
+}
+
 /* Everything a model or partial file must say, and consistently. */
 static int
 header_done(const struct lines *l, const struct cheb_model *m, unsigned seen,
@@ -614,6 +644,9 @@ header_done(const struct lines *l, const struct cheb_model *m, unsigned seen,
 		if (!(seen & need[i].k))
 			return lerr(err, esz, l, "no '# %s' line before this "
 			    "one", need[i].name);
+	if (m->method == CHEB_SHEPARD && !(seen & K_NODES))
+		return lerr(err, esz, l, "no '# nodes' line before this one "
+		    "(a shepard model)");
 	for (d = 0; d < m->nvar; d++) {
 		if (!(m->lo[d] <= m->hi[d]))
 			return lerr(err, esz, l, "variable %s: lower bound "

@@ -67,27 +67,17 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 			abort();	/* outside: clamped, and said so */
 	}
 	/*
-	 * KNOWN (reported, lib/cheb.c): a Shepard model without its
-	 * "# nodes" line reads, with nodes 0, and is written with "# nodes
-	 * 0 ..." that does not read back.  Remove when fixed.
-	 */
-	/*
-	 * KNOWN (reported, lib/cheb.c): a variable named "-" reads back as
-	 * the absolute one, since "# absolute -" says there is none.
+	 * Once fixed in the reader, now invariants of any model that reads:
+	 * a Shepard model has its nodes, no variable is named "-" (which
+	 * "# absolute -" uses for none), the absolute variable is one of
+	 * the variables (a header line given twice is refused).
 	 */
 	for (d = 0; d < m.nvar; d++)
 		if (strcmp(m.name[d], "-") == 0)
-			break;
-	/*
-	 * KNOWN (reported, lib/cheb.c): a header line given twice is taken
-	 * again ("# variables x v", "# absolute v", "# variables x" leaves
-	 * the absolute variable beyond the variables).
-	 */
-	if (d < m.nvar || (m.method == CHEB_SHEPARD && m.nodes[0] == 0) ||
-	    m.absvar >= m.nvar) {
-		cheb_model_free(&m);
-		return 0;
-	}
+			abort();
+	if ((m.method == CHEB_SHEPARD && m.nodes[0] == 0) ||
+	    m.absvar >= m.nvar)
+		abort();
 	f = open_memstream(&text, &len);
 	if (f == NULL)
 		abort();
