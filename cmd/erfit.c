@@ -92,7 +92,6 @@ static void	declare(int, char **);
 static void	run_merge(int, char **);
 static int	default_threads(void);
 static char	**split(const char *, int *);
-static int	parse_count(const char *, const char *, long, long);
 static void	parse_ints(const char *, const char *, int *, int, int);
 static void	parse_degrees(const char *);
 static void	parse_bounds(const char *);
@@ -144,7 +143,8 @@ opt(int c, const char *arg)
 		have_nodes = 1;
 		return 0;
 	case OPT_POWER:
-		power = parse_count("--power", arg, 2, CHEB_MAXPOWER);
+		power = (int)erk_parse_option_count("--power",
+		    arg, 2, CHEB_MAXPOWER);
 		if (power % 2)
 			erk_usage("--power: an even number, not %d", power);
 		return 0;
@@ -160,10 +160,11 @@ opt(int c, const char *arg)
 		clamp = 1;
 		return 0;
 	case OPT_CV:
-		folds = parse_count("--cv", arg, 2, 1000);
+		folds = (int)erk_parse_option_count("--cv", arg, 2, 1000);
 		return 0;
 	case OPT_CVBLOCK:
-		cvblock = parse_count("--cv-block", arg, 1, 1000000000);
+		cvblock = (int)erk_parse_option_count("--cv-block",
+		    arg, 1, 1000000000);
 		return 0;
 	case OPT_PARTIAL:
 		partial = 1;
@@ -172,10 +173,10 @@ opt(int c, const char *arg)
 		merge = 1;
 		return 0;
 	case OPT_THREADS:
-		nthreads = parse_count("--threads", arg, 1, 64);
+		nthreads = (int)erk_parse_option_count("--threads", arg, 1, 64);
 		return 0;
 	case OPT_WINDOW:
-		window = parse_count("--window", arg, 1, 64);
+		window = (int)erk_parse_option_count("--window", arg, 1, 64);
 		return 0;
 	case 'o':
 		outpath = arg;
@@ -204,20 +205,6 @@ split(const char *s, int *n)
 	}
 }
 
-static int
-parse_count(const char *o, const char *arg, long lo, long hi)
-{
-	char *end;
-	long v;
-
-	errno = 0;
-	v = strtol(arg, &end, 10);
-	if (*arg == '\0' || *end != '\0' || errno || v < lo || v > hi)
-		erk_usage("%s: a whole number from %ld to %ld, not '%s'", o, lo,
-		    hi, arg);
-	return (int)v;
-}
-
 static void
 parse_ints(const char *o, const char *arg, int *out, int lo, int hi)
 {
@@ -228,7 +215,7 @@ parse_ints(const char *o, const char *arg, int *out, int lo, int hi)
 	if (n > CHEB_MAXVAR)
 		erk_usage("%s: at most %d values", o, CHEB_MAXVAR);
 	for (i = 0; i < n; i++) {
-		out[i] = parse_count(o, v[i], lo, hi);
+		out[i] = (int)erk_parse_option_count(o, v[i], lo, hi);
 		free(v[i]);
 	}
 	for (; i < CHEB_MAXVAR; i++)
@@ -252,15 +239,18 @@ parse_degrees(const char *arg)
 	for (i = 0; i < n; i++) {
 		if ((colon = strchr(v[i], ':')) != NULL) {
 			*colon = '\0';
-			lo[i] = parse_count("--degree", v[i], 0, CHEB_MAXDEG);
-			hi[i] = parse_count("--degree", colon + 1, lo[i],
+			lo[i] = (int)erk_parse_option_count("--degree",
+			    v[i], 0, CHEB_MAXDEG);
+			hi[i] = (int)erk_parse_option_count("--degree",
+			    colon + 1, lo[i],
 			    CHEB_MAXDEG);
 			if (steps > 1 && hi[i] - lo[i] + 1 != steps)
 				erk_usage("--degree: the ranges in '%s' must "
 				    "have the same length", arg);
 			steps = hi[i] - lo[i] + 1;
 		} else
-			lo[i] = hi[i] = parse_count("--degree", v[i], 0,
+			lo[i] = hi[i] = (int)erk_parse_option_count("--degree",
+			    v[i], 0,
 			    CHEB_MAXDEG);
 		free(v[i]);
 	}

@@ -20,7 +20,6 @@
 static int	opt_duct(int, const char *);
 static int	opt_rheo(int, const char *);
 static int	opt_device(int, const char *);
-static long	parse_count(const char *, const char *);
 static void	modes_help(void);
 static int	run_duct(int, char **);
 static void	duct_window(struct erk *, size_t);
@@ -219,27 +218,15 @@ static const struct erk_spec vspec = {
 	vpar, NV, vopts, NULL, opt_device
 };
 
-static long
-parse_count(const char *name, const char *arg)
-{
-	char *end;
-	long v = strtol(arg, &end, 10);
-
-	if (*arg == '\0' || *end != '\0' || v < 1 || v > 100000000)
-		erk_usage("%s: a whole number from 1 to 1e8, not '%s'", name,
-		    arg);
-	return v;
-}
-
 static int
 opt_duct(int c, const char *arg)
 {
 	switch (c) {
 	case OPT_WINDOW:
-		window = parse_count("--window", arg);
+		window = erk_parse_option_count("--window", arg, 1, 100000000);
 		return 0;
 	case OPT_STEP:
-		step = parse_count("--step", arg);
+		step = erk_parse_option_count("--step", arg, 1, 100000000);
 		return 0;
 	case OPT_METHOD:
 		if (strcmp(arg, "exact") == 0)

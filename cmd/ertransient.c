@@ -109,7 +109,6 @@ static const char options_help[] =
 "  --grid N              intervals across the half gap (default 400)\n";
 
 static int	opt(int, const char *);
-static long	opt_long(const char *, const char *, long, long);
 static size_t	opt_list(const char *, const char *, double *, size_t);
 static void	use_params(void);
 static double	get_tau_y(struct erk *);
@@ -135,19 +134,6 @@ static const struct erk_spec spec = {
 	"(field on, off,\nvarying), appending the unknown dpdx or Q.",
 	options_help, par, NPAR, longopts, NULL, opt
 };
-
-static long
-opt_long(const char *name, const char *arg, long lo, long hi)
-{
-	char *end;
-	long v;
-
-	v = strtol(arg, &end, 10);
-	if (*arg == '\0' || *end != '\0' || v < lo || v > hi)
-		erk_usage("%s: a whole number from %ld to %ld, not '%s'", name,
-		    lo, hi, arg);
-	return v;
-}
 
 /* a comma-separated list of numbers */
 static size_t
@@ -180,7 +166,8 @@ opt(int c, const char *arg)
 
 	switch (c) {
 	case OPT_EXPONENT:
-		exponent = opt_long("--exponent", arg, 1, 1000000);
+		exponent = erk_parse_option_count("--exponent",
+		    arg, 1, 1000000);
 		exponent_set = 1;
 		return 0;
 	case OPT_BINGHAM:
@@ -220,10 +207,11 @@ opt(int c, const char *arg)
 		    c == OPT_FROM ? "--from" : "--to", arg);
 		return 0;
 	case OPT_PERDECADE:
-		perdecade = opt_long("--per-decade", arg, 1, 10000);
+		perdecade = erk_parse_option_count("--per-decade",
+		    arg, 1, 10000);
 		return 0;
 	case OPT_POINTS:
-		points = opt_long("--points", arg, 1, 10000000);
+		points = erk_parse_option_count("--points", arg, 1, 10000000);
 		return 0;
 	case OPT_SOLVE:
 		solve = 1;
@@ -248,7 +236,7 @@ opt(int c, const char *arg)
 			erk_usage("--tol: from 1e-12 to 0.1, not '%s'", arg);
 		return 0;
 	case OPT_GRID:
-		grid = opt_long("--grid", arg, 4, 1000000);
+		grid = erk_parse_option_count("--grid", arg, 4, 1000000);
 		return 0;
 	case OPT_VERBOSE:
 		verbose = 1;

@@ -128,6 +128,21 @@ erk_parse_option_number(const char *opt, const char *arg)
 	}
 }
 
+/* A whole number option from lo to hi, or a usage error. */
+long
+erk_parse_option_count(const char *opt, const char *arg, long lo, long hi)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(arg, &end, 10);
+	if (*arg == '\0' || *end != '\0' || errno || v < lo || v > hi)
+		erk_usage("%s: a whole number from %ld to %ld, not '%s'", opt,
+		    lo, hi, arg);
+	return v;
+}
+
 void
 erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 {

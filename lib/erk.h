@@ -129,6 +129,8 @@ void	erk_init(struct erk *, const struct erk_spec *, int, char **);
 void	erk_usage(const char *, ...) __attribute__((noreturn,
 	    format(printf, 1, 2)));
 double	erk_parse_option_number(const char *opt, const char *arg);
+long	erk_parse_option_count(const char *opt, const char *arg, long lo,
+	    long hi);
 int	erk_open(struct erk *);
 void	erk_columns(struct erk *, const char *const *outnames, size_t nout);
 void	erk_no_input(struct erk *);
