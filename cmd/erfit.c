@@ -611,10 +611,16 @@ write_model(const struct cheb_sums *s)
 {
 	struct cheb_model m;
 	char err[512];
+	size_t i;
 	FILE *fp;
 
 	if (cheb_fit(s, ridge, &m, err, sizeof(err)) != 0)
 		die("%s", err);
+	/* sums that overflowed (targets near DBL_MAX) give no model */
+	for (i = 0; i < m.ncoef; i++)
+		if (!isfinite(m.c[i]))
+			die("the fit overflowed: coefficient %zu is not finite "
+			    "(targets too large?)", i);
 	fp = output();
 	if (cheb_model_write(fp, &m) != 0)
 		finish(fp);
