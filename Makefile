@@ -74,7 +74,7 @@ run-tests: build-tests
 check: all
 	@$(MAKE) -s run-tests B=obj
 	@$(MAKE) -s run-tests B=obj-san OPT='-O1 -fno-omit-frame-pointer' \
-		CFLAGS_SAN=1 CC='$(CC) -fsanitize=address,undefined -fno-sanitize-recover=all'
+		CC='$(CC) -fsanitize=address,undefined -fno-sanitize-recover=all'
 	@sh tests/lint-man.sh
 	@sh tests/property.sh obj
 	@sh tests/property.sh obj-san 4
