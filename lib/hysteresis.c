@@ -135,19 +135,15 @@ hys_step(const struct hys_model *m, double s[HYS_NSTATE], double *uf,
     double u1)
 {
 	struct hys_par q;
-	double nsub, rate, hs;
+	double hs;
 	int varying = !(*uf == u0 && u0 == u1);
 	long i, n;
 
 	if (!(h > 0))
 		return 0;
-	hys_at(m, *uf, &q);
-	nsub = m->hmax > 0 ? ceil(h / m->hmax) : 1;
-	rate = hys_max_rate(m->kind, &q, s, fmax(fabs(v0), fabs(v1)));
-	nsub = fmax(nsub, ceil(h * rate));
-	if (!(nsub <= MAXSUB))
+	if ((n = hys_substeps(m, s, *uf, h, v0, v1)) < 0)
 		return -1;
-	n = nsub < 1 ? 1 : (long)nsub;
+	hys_at(m, *uf, &q);
 	hs = h / (double)n;
 	for (i = 0; i < n; i++)
 		rk4_sub(m, &q, varying, s, (double)i * hs, hs, h, x0, x1, v0,
@@ -156,6 +152,58 @@ hys_step(const struct hys_model *m, double s[HYS_NSTATE], double *uf,
 	if (!isfinite(s[0]) || !isfinite(s[1]))
 		return -1;
 	return (int)(n > 2147483647L ? 2147483647L : n);
+}
+
+/*
+ * The state's local rate over a step of length h: |dz'/dz| with |z| taken
+ * as large as the step can make it (|z| + |A| |w| h, at most the bound
+ * (A / (gamma + beta))^(1/n)), plus the coupling through y' for Spencer.
+ * Cheaper than hys_max_rate by far on the unloading branches, where
+ * gamma - beta can be large while |z| is still small.
+ */
+static double
+local_rate(int kind, const struct hys_par *q, const double s[HYS_NSTATE],
+    double v0, double v1, double h)
+{
+	double gb = fabs(q->gamma) + fabs(q->beta), az, zb, w0 = v0, w1 = v1;
+	double c = q->c0 + q->c1, yd, w, cg, rate;
+
+	if (kind == HYS_SPENCER) {
+		/* y' without its k0 (x - y) term, which is slow beside the
+		 * others (its own rate k0 / c is added below) */
+		yd = (q->alpha * s[0] + q->c0 * v0) / c;
+		w0 -= yd;
+		w1 -= yd;
+	}
+	w = fmax(fabs(w0), fabs(w1));
+	/* loading (z and w of one sign all through): dz'/dz has gamma +
+	 * beta; unloading gamma - beta, which may be far larger */
+	cg = s[0] * w0 > 0 && s[0] * w1 > 0 ? fabs(q->gamma + q->beta) : gb;
+	az = fabs(s[0]) + fabs(q->A) * w * h;
+	if (q->gamma + q->beta > 0 && q->A > 0) {
+		zb = pow(q->A / (q->gamma + q->beta), 1 / q->n);
+		az = fmin(az, fmax(zb, fabs(s[0])));
+	}
+	rate = w * cg * q->n * pow(az, q->n - 1);
+	if (kind == HYS_SPENCER)
+		rate += (fabs(q->A) + gb * pow(az, q->n)) * fabs(q->alpha / c) +
+		    fabs(q->k0 / c);
+	return rate;
+}
+
+long
+hys_substeps(const struct hys_model *m, const double s[HYS_NSTATE], double uf,
+    double h, double v0, double v1)
+{
+	struct hys_par q;
+	double nsub;
+
+	hys_at(m, uf, &q);
+	nsub = m->hmax > 0 ? ceil(h / m->hmax) : 1;
+	nsub = fmax(nsub, ceil(h * local_rate(m->kind, &q, s, v0, v1, h)));
+	if (!(nsub <= MAXSUB))
+		return -1;
+	return nsub < 1 ? 1 : (long)nsub;
 }
 
 void

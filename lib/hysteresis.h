@@ -87,6 +87,11 @@ int	hys_step(const struct hys_model *, double s[HYS_NSTATE], double *uf,
 	    double h, double x0, double x1, double v0, double v1, double u0,
 	    double u1);
 
+/* the number of sub-steps hys_step takes (-1: too many, the state is
+ * out of bounds) */
+long	hys_substeps(const struct hys_model *, const double s[HYS_NSTATE],
+	    double uf, double h, double v0, double v1);
+
 /* The Spencer parameters of Dyke et al. (1996), in SI, with f0 = 0 (the
  * paper's forces leave out k1 x0); the voltage in [0, 2.25] V. */
 void	hys_dyke1996(struct hys_model *);

@@ -18,6 +18,23 @@ lag_step(double uf, double u0, double u1, double eta, double h)
 	return u1 + (uf - u0) * decay - (u1 - u0) * phi;
 }
 
+double
+lag_step_deriv(double uf, double u0, double u1, double eta, double h,
+    double *d_uf, double *d_eta)
+{
+	double x = eta * h, decay = exp(-x), dphi;
+
+	/* phi(x) = (1 - e^-x) / x, phi'(x) = (x e^-x - (1 - e^-x)) / x^2,
+	 * by its series where the difference cancels */
+	if (x < 1e-3)
+		dphi = -0.5 + x * (1.0 / 3 + x * (-1.0 / 8 + x / 30));
+	else
+		dphi = (x * decay + expm1(-x)) / (x * x);
+	*d_uf = decay;
+	*d_eta = h * (-(uf - u0) * decay - (u1 - u0) * dphi);
+	return lag_step(uf, u0, u1, eta, h);
+}
+
 void
 lag_init(struct lag *l, double eta)
 {

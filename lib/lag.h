@@ -17,6 +17,12 @@
  * (u1).  eta must be > 0.
  */
 double	lag_step(double uf, double u0, double u1, double eta, double h);
+/*
+ * lag_step and its derivatives: *d_uf = d/d(uf) (the decay e^(-eta h)) and
+ * *d_eta = d/d(eta) at fixed uf (for fits of the rate).  eta finite.
+ */
+double	lag_step_deriv(double uf, double u0, double u1, double eta, double h,
+	    double *d_uf, double *d_eta);
 
 /*
  * The lag along a stream of records (t, u) in time order: u_f starts at
