@@ -8,12 +8,15 @@
  *   device     f = fy sgn(v) + c v + f_offset per field (Stanway)
  * Reads records, writes rows of results (readonly mode of erk.h).
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "erk.h"
+#include "hysfile.h"
+#include "hysfit.h"
 #include "ident.h"
 #include "util.h"
 
@@ -25,6 +28,8 @@ static int	run_duct(int, char **);
 static void	duct_window(struct erk *, size_t);
 static int	run_rheometer(int, char **);
 static int	run_device(int, char **);
+static int	opt_hys(int, const char *);
+static int	run_hysteresis(int, char **);
 static size_t	find_group(const char *, size_t);
 static size_t	find_field(size_t, double);
 static void	free_groups(void);
@@ -37,6 +42,7 @@ static const char modes_usage[] =
 "usage: erident duct [options] < records\n"
 "       erident rheometer [options] < records\n"
 "       erident device [options] < records\n"
+"       erident hysteresis --control COL [options] < records\n"
 "       erident MODE --help";
 
 /* ---- duct ---- */
@@ -297,6 +303,7 @@ modes_help(void)
 	    "alpha E^beta\n"
 	    "  device     Coulomb + viscous model f = fy sgn(v) + c v + "
 	    "f_offset per field\n"
+	    "  hysteresis Bouc-Wen or Spencer model with the control's lag\n"
 	    "\nEvery mode takes the common options of erkit(7): --csv, --tsv, "
 	    "-d,\n--ocsv, --otsv, --names, --map, --unit, -p/--precision,\n"
 	    "-k/--keep-going, --replace, -h/--help, --version.\n"
@@ -314,6 +321,8 @@ main(int argc, char **argv)
 		return run_rheometer(argc - 1, argv + 1);
 	if (argc >= 2 && strcmp(argv[1], "device") == 0)
 		return run_device(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "hysteresis") == 0)
+		return run_hysteresis(argc - 1, argv + 1);
 	if (argc >= 2 && (strcmp(argv[1], "-h") == 0 ||
 	    strcmp(argv[1], "--help") == 0)) {
 		modes_help();
@@ -328,8 +337,10 @@ main(int argc, char **argv)
 		return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
 	}
 	if (argc < 2)
-		erk_usage("a mode is needed: duct, rheometer or device");
-	erk_usage("unknown mode '%s': duct, rheometer or device", argv[1]);
+		erk_usage("a mode is needed: duct, rheometer, device or "
+		    "hysteresis");
+	erk_usage("unknown mode '%s': duct, rheometer, device or hysteresis",
+	    argv[1]);
 }
 
 /* ---- duct ---- */
@@ -616,5 +627,355 @@ run_device(int argc, char **argv)
 		erk_row(&e);
 	}
 	free_groups();
+	return erk_close(&e);
+}
+
+/* ---- hysteresis ---- */
+
+enum { H_T, H_X, H_V, H_F, NHFIX };
+#define NHMAX (NHFIX + 1)
+static struct erk_param hpar[NHMAX] = {
+	PARAM("t", DIM_TIME, PAR_USED | PAR_REQUIRED | PAR_NOOPTION, 0,
+	    "time; where it goes back a new test starts"),
+	PARAM("x", DIM_LENGTH, PAR_USED | PAR_REQUIRED | PAR_NOOPTION, 0,
+	    "displacement"),
+	PARAM("v", DIM_VELOCITY, PAR_USED | PAR_NOOPTION, 0,
+	    "velocity (derived from t and x when there is no v column)"),
+	PARAM("f", DIM_FORCE, PAR_USED | PAR_REQUIRED | PAR_NOOPTION, 0,
+	    "measured force"),
+};
+static size_t nhpar = NHFIX;
+static int h_u = -1;		/* the control's parameter */
+
+enum { HO_NAME, HO_VALUE, HO_SE, NHO };
+static const char *hnames[NHO] = { "name", "value", "se" };
+
+enum { OPT_MODEL = 600, OPT_CONTROL, OPT_ORDER, OPT_LAG, OPT_FIX,
+	OPT_START, OPT_BOUND, OPT_STARTS, OPT_MAXITER, OPT_THREADS,
+	OPT_HMAX, OPT_HWINDOW };
+
+static const struct option hopts[] = {
+	{ "model", required_argument, NULL, OPT_MODEL },
+	{ "control", required_argument, NULL, OPT_CONTROL },
+	{ "order", required_argument, NULL, OPT_ORDER },
+	{ "lag", required_argument, NULL, OPT_LAG },
+	{ "fix", required_argument, NULL, OPT_FIX },
+	{ "start", required_argument, NULL, OPT_START },
+	{ "bound", required_argument, NULL, OPT_BOUND },
+	{ "starts", required_argument, NULL, OPT_STARTS },
+	{ "maxiter", required_argument, NULL, OPT_MAXITER },
+	{ "threads", required_argument, NULL, OPT_THREADS },
+	{ "hmax", required_argument, NULL, OPT_HMAX },
+	{ "window", required_argument, NULL, OPT_HWINDOW },
+	{ NULL, 0, NULL, 0 }
+};
+
+static int hkind = HYS_SPENCER, horder = 1, hstarts = 3, hmaxiter = 100;
+static int hthreads = 2, hwindow = 1;
+static double hlag = NAN, hhmax;	/* hlag: NAN fit or none by rule */
+static const char *hcontrol, *hout, *hfix, *hstart, *hbound;
+
+static const struct erk_spec hspec = {
+	"erident",
+	"usage: erident hysteresis --control COL|none [--model bouc-wen|spencer]"
+	"\n       [--order 1|2] [--lag RATE|none|fit] [-o FILE] [options] < "
+	"records",
+	"A hysteretic device model fitted to force records (t, x, v or derived,"
+	"\nf, and the control): Bouc-Wen (Wen 1976) or Spencer's modified "
+	"Bouc-Wen\n(Spencer et al. 1997), alpha, c0 (and c1) polynomials in the "
+	"control through\nits first-order lag, by Levenberg-Marquardt with "
+	"exact sensitivities.\nWrites the model file (stdout, or -o FILE; then "
+	"stdout gets a table of the\nfitted values and standard errors).",
+	"  --model M             bouc-wen or spencer (default spencer)\n"
+	"  --control COL         the control column (I, u, E, ...), or none\n"
+	"  --order N             alpha, c0, c1 of degree N in the control (1 "
+	"or 2;\n"
+	"                        default 1)\n"
+	"  --lag R               the control's lag rate eta (1/s), none, or fit"
+	"\n"
+	"                        (default: fit when the control changes within "
+	"a test)\n"
+	"  --fix LIST            NAME=VALUE,...: coefficients held (alpha, "
+	"alpha_1,\n"
+	"                        alpha_2, c0, ..., k0, k1, f0, beta, A, n, eta)"
+	"\n"
+	"  --start LIST          NAME=VALUE,...: starting values\n"
+	"  --bound LIST          NAME=LO:HI,...: bounds\n"
+	"  --starts N            starts tried (1 to 3; default 3)\n"
+	"  --maxiter N           iterations at most (default 100)\n"
+	"  --threads N           threads (default 2)\n"
+	"  --hmax S              longest RK4 sub-step (s; default: from the "
+	"stiffness)\n"
+	"  --window W            records each side to derive v (default 1)\n"
+	"  -o FILE               write the model to FILE\n",
+	hpar, NHFIX, hopts, "o:", opt_hys
+};
+
+static int
+opt_hys(int c, const char *arg)
+{
+	switch (c) {
+	case OPT_MODEL:
+		if (strcmp(arg, "bouc-wen") == 0)
+			hkind = HYS_BOUC_WEN;
+		else if (strcmp(arg, "spencer") == 0)
+			hkind = HYS_SPENCER;
+		else
+			erk_usage("--model: bouc-wen or spencer, not '%s'", arg);
+		return 0;
+	case OPT_CONTROL:
+		return 0;	/* read before the options */
+	case OPT_ORDER:
+		horder = (int)erk_parse_option_count("--order", arg, 1, 2);
+		return 0;
+	case OPT_LAG:
+		if (strcmp(arg, "none") == 0)
+			hlag = INFINITY;
+		else if (strcmp(arg, "fit") == 0)
+			hlag = -1;
+		else {
+			hlag = erk_parse_option_number("--lag", arg);
+			if (!(hlag > 0) || isinf(hlag))
+				erk_usage("--lag: a rate > 0 (1/s), none or "
+				    "fit, not '%s'", arg);
+		}
+		return 0;
+	case OPT_FIX:
+		hfix = arg;
+		return 0;
+	case OPT_START:
+		hstart = arg;
+		return 0;
+	case OPT_BOUND:
+		hbound = arg;
+		return 0;
+	case OPT_STARTS:
+		hstarts = (int)erk_parse_option_count("--starts", arg, 1, 3);
+		return 0;
+	case OPT_MAXITER:
+		hmaxiter = (int)erk_parse_option_count("--maxiter", arg, 1,
+		    100000);
+		return 0;
+	case OPT_THREADS:
+		hthreads = (int)erk_parse_option_count("--threads", arg, 1, 64);
+		return 0;
+	case OPT_HMAX:
+		hhmax = erk_parse_option_number("--hmax", arg);
+		if (!(hhmax > 0) || isinf(hhmax))
+			erk_usage("--hmax: a time > 0 (s), not '%s'", arg);
+		return 0;
+	case OPT_HWINDOW:
+		hwindow = (int)erk_parse_option_count("--window", arg, 1, 64);
+		return 0;
+	case 'o':
+		hout = arg;
+		return 0;
+	}
+	return -1;
+}
+
+/*
+ * --fix, --start, --bound: NAME=VALUE (or NAME=LO:HI) items into the fit
+ * (what = 'f', 's' or 'b').
+ */
+static void
+hys_items(struct hys_fit *F, const char *list, int what)
+{
+	const char *opt = what == 'f' ? "--fix" : what == 's' ? "--start" :
+	    "--bound";
+	char *s = xstrdup(list), *item, *save = NULL, *eq, *colon;
+	double a, b = 0;
+	int j, k;
+
+	for (item = strtok_r(s, ",", &save); item; item = strtok_r(NULL, ",",
+	    &save)) {
+		if ((eq = strchr(item, '=')) == NULL)
+			erk_usage("%s: NAME=%s, not '%s'", opt, what == 'b' ?
+			    "LO:HI" : "VALUE", item);
+		*eq++ = '\0';
+		if (hys_coef_lookup(item, &j, &k) != 0)
+			erk_usage("%s: no coefficient '%s' (alpha, alpha_1, "
+			    "alpha_2, c0, c1, k0, k1, f0, gamma, beta, A, n, "
+			    "eta)", opt, item);
+		if (what == 'b') {
+			if ((colon = strchr(eq, ':')) == NULL)
+				erk_usage("--bound: NAME=LO:HI, not '%s'", eq);
+			*colon++ = '\0';
+			a = erk_parse_option_number("--bound", eq);
+			b = erk_parse_option_number("--bound", colon);
+			if (!(a <= b))
+				erk_usage("--bound: %s: LO must not exceed HI",
+				    item);
+		} else
+			a = erk_parse_option_number(opt, eq);
+		if (j < 0) {
+			if (what == 'b') {
+				F->eta_lo = a;
+				F->eta_hi = b;
+			} else {
+				if (!(a > 0))
+					erk_usage("%s: eta must be > 0", opt);
+				F->m.eta = a;
+				if (what == 'f')
+					F->fit_eta = 0;
+			}
+			continue;
+		}
+		if (j == HP_GAMMA && F->normalise && what != 'b')
+			erk_usage("%s: gamma follows A - beta (z normalised); "
+			    "set A and beta", opt);
+		if (what == 'b') {
+			F->lo[j][k] = a;
+			F->hi[j][k] = b;
+		} else {
+			F->m.p[j][k] = a;
+			if (what == 'f')
+				F->free[j][k] = 0;
+		}
+	}
+	free(s);
+}
+
+static int
+run_hysteresis(int argc, char **argv)
+{
+	struct erk e;
+	struct hys_fit F;
+	struct hys_data d;
+	double *col[5] = { NULL }, tprev = NAN, val;
+	size_t n = 0, cap = 0;
+	char err[256], name[32];
+	FILE *fp;
+	int j, k, hv;
+
+	hcontrol = erk_prescan(argc, argv, NULL, "--control");
+	if (hcontrol != NULL && strcmp(hcontrol, "none") != 0)
+		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
+		    PAR_REQUIRED | PAR_NOOPTION | PAR_NONNEG,
+		    "the control (--control)");
+	{
+		struct erk_spec spec = hspec;
+
+		spec.npar = nhpar;
+		erk_init(&e, &spec, argc, argv);
+	}
+	if (hcontrol == NULL)
+		erk_usage("--control COL is needed (or --control none)");
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	e.readonly = 1;
+	erk_window(&e, hwindow);
+	if (!erk_open(&e))
+		die("no records");
+	hv = erk_have(&hpar[H_V]);
+	while (erk_next(&e)) {
+		double t = erk_get(&e, &hpar[H_T]), x = erk_get(&e, &hpar[H_X]);
+		double v = hv ? erk_get(&e, &hpar[H_V]) :
+		    erk_velocity(&e, &hpar[H_T], &hpar[H_X], hwindow);
+		double f = erk_get(&e, &hpar[H_F]);
+		double u = h_u >= 0 ? erk_get(&e, &hpar[h_u]) : 0;
+
+		if (!erk_failed(&e) && t == tprev)
+			erk_fail(&e, &hpar[H_T], "time does not increase (a "
+			    "new test starts where it goes back)");
+		if (!erk_failed(&e)) {
+			if (n == cap) {
+				cap = grow(cap, n + 1, 4096);
+				for (j = 0; j < 5; j++)
+					col[j] = xrealloc(col[j], cap *
+					    sizeof(double));
+			}
+			col[0][n] = t;
+			col[1][n] = x;
+			col[2][n] = v;
+			col[3][n] = u;
+			col[4][n] = f;
+			n++;
+			tprev = t;
+		}
+		erk_emit(&e);
+	}
+	d.n = n;
+	d.t = col[0];
+	d.x = col[1];
+	d.v = col[2];
+	d.u = col[3];
+	d.f = col[4];
+	if (hys_fit_defaults(&F, hkind, horder, &d, err, sizeof err) != 0)
+		die("%s", err);
+	F.starts = hstarts;
+	F.maxiter = hmaxiter;
+	F.threads = hthreads;
+	F.m.hmax = hhmax;
+	if (!isnan(hlag)) {
+		if (hlag < 0) {
+			if (h_u < 0)
+				erk_usage("--lag fit needs a control");
+			F.fit_eta = 1;
+			F.m.eta = 100;
+			F.eta_lo = 1;
+			F.eta_hi = 1e5;
+		} else {
+			F.fit_eta = 0;
+			F.m.eta = hlag;
+		}
+	}
+	if (hstart)
+		hys_items(&F, hstart, 's');
+	if (hfix)
+		hys_items(&F, hfix, 'f');
+	if (hbound)
+		hys_items(&F, hbound, 'b');
+	if (hys_fit_run(&d, &F, err, sizeof err) != 0)
+		die("%s", err);
+	if (!F.converged)
+		warnx("the fit stopped after %d iterations without "
+		    "converging (--maxiter)", F.iter);
+	fp = stdout;
+	if (hout != NULL && strcmp(hout, "-") != 0 &&
+	    (fp = fopen(hout, "w")) == NULL)
+		die("%s: %s", hout, strerror(errno));
+	if (hys_model_write(fp, &F.m, h_u >= 0 ? hcontrol : "none", &F) != 0 ||
+	    (fp != stdout && fclose(fp) != 0))
+		die("%s: write error", hout ? hout : "stdout");
+	if (fp != stdout) {
+		/* the table of fitted values */
+		erk_columns(&e, hnames, NHO);
+		for (j = -1; j < HYS_NP; j++)
+			for (k = 0; k < 3; k++) {
+				if (j < 0 ? !F.fit_eta || k > 0 :
+				    !F.free[j][k] && !(F.normalise &&
+				    j == HP_GAMMA && (F.free[HP_A][k] ||
+				    F.free[HP_BETA][k])))
+					continue;
+				snprintf(name, sizeof name, "%s%s", j < 0 ?
+				    "eta" : hys_param_names[j], k == 0 ? "" :
+				    k == 1 ? "_1" : "_2");
+				val = j < 0 ? F.m.eta : F.m.p[j][k];
+				erk_str(&e, HO_NAME, name);
+				erk_num(&e, HO_VALUE, val);
+				erk_num_or_empty(&e, HO_SE, j < 0 ? F.se_eta :
+				    F.se[j][k]);
+				erk_row(&e);
+			}
+		erk_str(&e, HO_NAME, "e");
+		erk_num(&e, HO_VALUE, F.e);
+		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_row(&e);
+		erk_str(&e, HO_NAME, "rms");
+		erk_num(&e, HO_VALUE, F.rms);
+		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_row(&e);
+		erk_str(&e, HO_NAME, "records");
+		erk_count(&e, HO_VALUE, (double)F.n);
+		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_row(&e);
+		erk_str(&e, HO_NAME, "tests");
+		erk_count(&e, HO_VALUE, (double)F.ntests);
+		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_row(&e);
+	}
+	for (j = 0; j < 5; j++)
+		free(col[j]);
 	return erk_close(&e);
 }

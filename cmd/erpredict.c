@@ -15,6 +15,8 @@
 
 #include "cheb.h"
 #include "erk.h"
+#include "hysfile.h"
+#include "hysteresis.h"
 #include "num.h"
 #include "roots.h"
 #include "util.h"
@@ -38,9 +40,16 @@ static int p_target = -1, p_t = -1, p_x = -1, p_group = -1;
 static long nclamped;		/* records taken at the bounds */
 static int derive = -1;		/* the model variable derived from t, x */
 
+/* a hysteretic model (erident hysteresis): integrated along the records */
+static struct hys_model hmodel;
+static struct hys_run hrun;
+static char hcontrol[HYS_NAMESZ];
+static int hysteretic, state, p_v = -1, p_u = -1;
+static double hprev_t = NAN;
+
 enum { OPT_MODEL = 'm', OPT_SUMMARY = 512, OPT_SUMMARY_BY, OPT_STRICT,
 	OPT_FORWARD, OPT_EMIN, OPT_EMAX, OPT_GRID, OPT_AT, OPT_WINDOW,
-	OPT_REFINE };
+	OPT_REFINE, OPT_STATE };
 
 static const struct option longopts[] = {
 	{ "model", required_argument, NULL, OPT_MODEL },
@@ -54,6 +63,7 @@ static const struct option longopts[] = {
 	{ "at", required_argument, NULL, OPT_AT },
 	{ "window", required_argument, NULL, OPT_WINDOW },
 	{ "refine", no_argument, NULL, OPT_REFINE },
+	{ "state", no_argument, NULL, OPT_STATE },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -83,6 +93,9 @@ static int	opt(int, const char *);
 static void	load(const char *, struct cheb_model *);
 static void	setup(void);
 static void	predict(struct erk *);
+static void	hys_setup(void);
+static int	run_hys(struct erk *);
+static void	predict_hys(struct erk *);
 static int	out_of_bounds(struct erk *, const double *);
 static void	inverse(struct erk *);
 static void	grid(struct erk *);
@@ -136,6 +149,9 @@ opt(int c, const char *arg)
 	case OPT_REFINE:
 		refine = 1;
 		return 0;
+	case OPT_STATE:
+		state = 1;
+		return 0;
 	case OPT_EMIN:
 		emin = erk_parse_option_number("--emin", arg);
 		return 0;
@@ -173,7 +189,16 @@ load(const char *path, struct cheb_model *m)
 
 	if ((fp = fopen(path, "r")) == NULL)
 		die("%s: %s", path, strerror(errno));
-	if (cheb_model_read(fp, m, err, sizeof(err)) != 0)
+	if (hys_file_is_model(fp)) {
+		if (m != &model)
+			die("%s: a hysteretic model (erident hysteresis), not "
+			    "the Chebyshev forward model --forward needs", path);
+		if (hys_model_read(fp, &hmodel, hcontrol, sizeof(hcontrol), err,
+		    sizeof(err)) != 0)
+			die("%s: %s", path, err);
+		hysteretic = 1;
+		strcpy(model.target, "f");
+	} else if (cheb_model_read(fp, m, err, sizeof(err)) != 0)
 		die("%s: %s", path, err);
 	fclose(fp);
 }
@@ -236,11 +261,19 @@ main(int argc, char **argv)
 	if (fwd_path)
 		load(fwd_path, &fwd);
 	if (model_path)
-		setup();
+		hysteretic ? hys_setup() : setup();
 	spec.npar = npar;
 	erk_init(&e, &spec, argc, argv);
 	if (model_path == NULL)
 		erk_usage("-m MODEL is needed");
+	if (hysteretic && (fwd_path || gridn[0] || refine || strict_bounds))
+		erk_usage("a hysteretic model goes with none of --forward, "
+		    "--grid, --refine, --strict-bounds");
+	if (state && !hysteretic)
+		erk_usage("--state: for hysteretic models (erident hysteresis) "
+		    "only");
+	if (hysteretic)
+		return run_hys(&e);
 	if (fwd_path && (summary || gridn[0]))
 		erk_usage("--forward (the inverse) goes with neither --summary "
 		    "nor --grid");
@@ -565,4 +598,112 @@ write_summary(struct erk *e)
 		free(g->label);
 	}
 	free(groups);
+}
+
+/* The quantities a hysteretic model reads. */
+static void
+hys_setup(void)
+{
+	p_t = erk_param_add(par, &npar, MAXPAR, "t", PAR_REQUIRED | PAR_NOOPTION,
+	    "time; where it goes back the model's state starts again");
+	p_x = erk_param_add(par, &npar, MAXPAR, "x", PAR_REQUIRED | PAR_NOOPTION,
+	    "displacement");
+	p_v = erk_param_add(par, &npar, MAXPAR, "v", PAR_NOOPTION,
+	    "velocity (derived from t and x when there is no v column)");
+	if (strcmp(hcontrol, "none") != 0)
+		p_u = erk_param_add(par, &npar, MAXPAR, hcontrol, PAR_REQUIRED |
+		    PAR_NOOPTION, "the model's control");
+	p_target = erk_param_add(par, &npar, MAXPAR, "f", PAR_NOOPTION,
+	    "the measured force (for residuals and summaries)");
+	if (summary_by)
+		p_group = erk_param_add(par, &npar, MAXPAR, summary_by,
+		    PAR_NOOPTION | PAR_NONFINITE,
+		    "the column that groups the summaries");
+}
+
+/* The hysteretic model along the records: its state in record order. */
+static int
+run_hys(struct erk *e)
+{
+	const char *outnames[5] = { "f_hat", NULL, NULL, NULL, NULL };
+	size_t nout = 1;
+	int res;
+
+	hys_run_init(&hrun, &hmodel);
+	if (!erk_have(&par[p_v]))
+		erk_window(e, window);
+	e->readonly = summary;
+	if (!erk_open(e)) {
+		if (summary)
+			write_summary(e);
+		return erk_close(e);
+	}
+	if (summary && !erk_have(&par[p_target]))
+		die("--summary needs the measured f column");
+	if (p_group >= 0 && !erk_have(&par[p_group]))
+		die("missing column %s (--summary-by)", summary_by);
+	res = erk_have(&par[p_target]);
+	if (res)
+		outnames[nout++] = "f_res";
+	if (state) {
+		outnames[nout++] = "z";
+		if (hmodel.kind == HYS_SPENCER)
+			outnames[nout++] = "y";
+		if (p_u >= 0)
+			outnames[nout++] = "u_f";
+	}
+	if (!summary)
+		erk_columns(e, outnames, nout);
+	while (erk_next(e)) {
+		predict_hys(e);
+		erk_emit(e);
+	}
+	if (summary)
+		write_summary(e);
+	return erk_close(e);
+}
+
+static void
+predict_hys(struct erk *e)
+{
+	double t, x, v, u = 0, f = NAN, y;
+	size_t glen = 0, k = 1;
+	const char *g = "";
+
+	t = erk_get(e, &par[p_t]);
+	x = erk_get(e, &par[p_x]);
+	v = erk_have(&par[p_v]) ? erk_get(e, &par[p_v]) :
+	    erk_velocity(e, &par[p_t], &par[p_x], window);
+	if (p_u >= 0)
+		u = erk_get(e, &par[p_u]);
+	if (erk_have(&par[p_target]))
+		f = erk_get(e, &par[p_target]);
+	if (!erk_failed(e) && t == hprev_t)
+		erk_fail(e, &par[p_t], "time does not increase (the model's "
+		    "state starts again where it goes back)");
+	if (erk_failed(e))
+		return;
+	hprev_t = t;
+	y = hys_run_next(&hrun, t, x, v, u);
+	if (isnan(y)) {
+		erk_fail(e, NULL, "the model's state blew up (a record far "
+		    "outside what the model was fitted to?)");
+		return;
+	}
+	if (summary) {
+		if (p_group >= 0)
+			g = erk_text(e, &par[p_group], &glen);
+		add_group(g, glen, f, y, 0);
+		return;
+	}
+	erk_num(e, 0, y);
+	if (!isnan(f) || erk_have(&par[p_target]))
+		erk_num(e, k++, f - y);
+	if (state) {
+		erk_num(e, k++, hrun.s[0]);
+		if (hmodel.kind == HYS_SPENCER)
+			erk_num(e, k++, hrun.s[1]);
+		if (p_u >= 0)
+			erk_num(e, k++, hrun.uf);
+	}
 }

@@ -846,3 +846,30 @@ hys_fit_defaults(struct hys_fit *F, int kind, int order,
 	}
 	return 0;
 }
+
+int
+hys_coef_lookup(const char *name, int *j, int *k)
+{
+	size_t len = strcspn(name, "_");
+
+	if (strcmp(name, "eta") == 0) {
+		*j = -1;
+		*k = 0;
+		return 0;
+	}
+	for (*j = 0; *j < HYS_NP; (*j)++)
+		if (strlen(hys_param_names[*j]) == len &&
+		    strncmp(name, hys_param_names[*j], len) == 0)
+			break;
+	if (*j == HYS_NP)
+		return -1;
+	if (name[len] == '\0')
+		*k = 0;
+	else if (strcmp(name + len, "_1") == 0)
+		*k = 1;
+	else if (strcmp(name + len, "_2") == 0)
+		*k = 2;
+	else
+		return -1;
+	return 0;
+}

@@ -62,6 +62,13 @@ int	hys_fit_defaults(struct hys_fit *, int kind, int order,
 	    const struct hys_data *, char *err, size_t esz);
 
 /*
+ * A coefficient by name: "alpha" is p0 of alpha, "alpha_1" its
+ * coefficient of u, "alpha_2" of u^2; "eta" the lag rate (*j = -1).
+ * Returns 0, or -1 for a name that is none of these.
+ */
+int	hys_coef_lookup(const char *name, int *j, int *k);
+
+/*
  * The model's force along the records (fhat may be NULL), the sums of
  * squares (either may be NULL) and the sub-steps taken; returns the number
  * of records where the state blew up (their fhat NAN).
