@@ -509,9 +509,10 @@ clampd(double x, double lo, double hi)
 /*
  * Levenberg-Marquardt from th (its evaluation in *pa) for at most maxiter
  * iterations: on return th, F->m and *pa are the best point found.
- * Converged when the sum of squares falls by less than 1e-4 of itself
- * over 5 iterations (the sub-step counts follow the parameters, so the sum
- * is smooth only to about 1e-6), or no step lowers it.
+ * Converged when the sum of squares falls by less than F->tol of itself
+ * over 5 iterations, or no step lowers it (6 in a row rejected: the
+ * sub-step counts follow the parameters, so the sum is smooth only to
+ * about 1e-6 of itself).
  */
 static int
 lm(const struct hys_data *d, const struct seg *seg, size_t nseg,
@@ -522,27 +523,39 @@ lm(const struct hys_data *d, const struct seg *seg, size_t nseg,
 	struct hys_model trial;
 	struct acc *a = *pa, *b = *pb, *sw;
 	double A[NPMAX * NPMAX], dlt[NPMAX], th2[NPMAX], hist[5], lambda = 1e-2;
-	double dg;
-	int np = tm->np, i, j, it, ok, conv = 0;
+	double dg, rhs[NPMAX];
+	int np = tm->np, i, j, it, ok, conv = 0, nrej = 0, act[NPMAX], nact;
 
 	for (it = 0; it < maxiter; it++) {
-		/* (J^T J + lambda diag(J^T J)) delta = -J^T r */
-		for (i = 0; i < np; i++) {
+		/*
+		 * (J^T J + lambda diag(J^T J)) delta = -J^T r over the free
+		 * parameters, less those at a bound that the gradient pushes
+		 * out of the box (held there this iteration: a projected
+		 * step alone would spoil the others' step)
+		 */
+		for (i = nact = 0; i < np; i++)
+			if (!((th[i] <= lo[i] && a->jtr[i] > 0) ||
+			    (th[i] >= hi[i] && a->jtr[i] < 0)))
+				act[nact++] = i;
+		for (i = 0; i < nact; i++) {
 			for (j = 0; j <= i; j++)
-				A[i * np + j] = a->jtj[i * np + j];
-			dg = a->jtj[i * np + i];
-			A[i * np + i] = dg > 0 ? dg * (1 + lambda) : 1;
-			dlt[i] = -a->jtr[i];
+				A[i * nact + j] = a->jtj[act[i] * np + act[j]];
+			dg = a->jtj[act[i] * np + act[i]];
+			A[i * nact + i] = dg > 0 ? dg * (1 + lambda) : 1;
+			rhs[i] = -a->jtr[act[i]];
 		}
 		hist[it % 5] = a->ssr;
 		F->iter++;
-		if (linalg_chol(A, (size_t)np) != 0) {
+		if (linalg_chol(A, (size_t)nact) != 0) {
 			lambda *= 10;
 			if (lambda > 1e12)
 				break;
 			continue;
 		}
-		linalg_chol_solve(A, (size_t)np, dlt);
+		linalg_chol_solve(A, (size_t)nact, rhs);
+		memset(dlt, 0, sizeof dlt);
+		for (i = 0; i < nact; i++)
+			dlt[act[i]] = rhs[i];
 		for (i = 0; i < np; i++)
 			th2[i] = clampd(th[i] + dlt[i], lo[i], hi[i]);
 		trial = F->m;
@@ -556,11 +569,12 @@ lm(const struct hys_data *d, const struct seg *seg, size_t nseg,
 			memcpy(th, th2, (size_t)np * sizeof *th);
 			F->m = trial;
 			lambda = fmax(lambda / 5, 1e-12);
-		} else if ((lambda *= 5) > 1e12) {
+			nrej = 0;
+		} else if ((lambda *= 5) > 1e12 || ++nrej == 6) {
 			conv = 1;	/* no step lowers it */
 			break;
 		}
-		if (it >= 5 && hist[(it + 1) % 5] - a->ssr < 1e-4 * a->ssr) {
+		if (it >= 5 && hist[(it + 1) % 5] - a->ssr < F->tol * a->ssr) {
 			conv = 1;
 			break;
 		}
@@ -773,6 +787,7 @@ hys_fit_defaults(struct hys_fit *F, int kind, int order,
 	F->normalise = 1;
 	F->maxiter = 100;
 	F->starts = 3;
+	F->tol = 1e-6;
 	F->threads = 2;
 	for (i = 0; i < d->n; i++) {
 		vmax = fmax(vmax, fabs(d->v[i]));

@@ -30,6 +30,9 @@ struct hys_fit {
 	double eta_lo, eta_hi;
 	int maxiter;			/* LM iterations, at most */
 	int starts;			/* starts tried (1 to 3) */
+	double tol;			/* converged: the sum of squares falls
+					   by less than tol of itself over 5
+					   iterations */
 	int threads;
 	/* out */
 	double se[HYS_NP][3], se_eta;	/* standard errors, NAN where not
