@@ -851,7 +851,7 @@ run_hysteresis(int argc, char **argv)
 	hcontrol = erk_prescan(argc, argv, NULL, "--control");
 	if (hcontrol != NULL && strcmp(hcontrol, "none") != 0)
 		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
-		    PAR_REQUIRED | PAR_NOOPTION | PAR_NONNEG,
+		    PAR_REQUIRED | PAR_NOOPTION,
 		    "the control (--control)");
 	{
 		struct erk_spec spec = hspec;

@@ -584,6 +584,128 @@ lm(const struct hys_data *d, const struct seg *seg, size_t nseg,
 	return conv;
 }
 
+#define NGRID 7
+
+/*
+ * A starting point with A = Ag (beta and gamma in proportion): z from the
+ * Bouc-Wen equation driven by the device's velocity (its force with
+ * alpha = 1 and nothing else), then alpha(u), c0(u), the stiffness (k0
+ * for Bouc-Wen, k1 for Spencer) and f0, those of them that are free, by
+ * least squares on every stride-th record.  Returns the sum of squares
+ * (HUGE_VAL when the state blows up or the problem is singular).
+ */
+static double
+linear_start(const struct hys_data *d, const struct hys_fit *F, double Ag,
+    struct hys_model *m)
+{
+	struct hys_model zm;
+	size_t stride = d->n / 20000 + 1, rows = 0, r, i;
+	double *z, *a, *y, coef[12], work[3 * 12], res = HUGE_VAL, ratio, up, fx;
+	int col[12][2], nc = 0, j, k, kj = m->kind == HYS_SPENCER ? HP_K1 :
+	    HP_K0, c;
+
+	ratio = Ag / m->p[HP_A][0];
+	for (k = 0; k < 3; k++) {
+		m->p[HP_A][k] *= ratio;
+		m->p[HP_BETA][k] *= ratio;
+		m->p[HP_GAMMA][k] *= ratio;
+	}
+	for (k = 0; k < 3; k++) {
+		if (F->free[HP_ALPHA][k]) {
+			col[nc][0] = HP_ALPHA;
+			col[nc++][1] = k;
+		}
+		if (F->free[HP_C0][k]) {
+			col[nc][0] = HP_C0;
+			col[nc++][1] = k;
+		}
+	}
+	if (F->free[kj][0]) {
+		col[nc][0] = kj;
+		col[nc++][1] = 0;
+	}
+	if (F->free[HP_F0][0]) {
+		col[nc][0] = HP_F0;
+		col[nc++][1] = 0;
+	}
+	zm = *m;
+	zm.kind = HYS_BOUC_WEN;
+	for (j = 0; j < HYS_NP; j++)
+		if (j != HP_GAMMA && j != HP_BETA && j != HP_A && j != HP_N)
+			for (k = 0; k < 3; k++)
+				zm.p[j][k] = 0;
+	zm.p[HP_ALPHA][0] = 1;
+	z = malloc(d->n * sizeof *z);
+	for (i = 0; i < d->n; i += stride)
+		rows++;
+	a = malloc(rows * (size_t)(nc > 0 ? nc : 1) * sizeof *a);
+	y = malloc(rows * sizeof *y);
+	if (z == NULL || a == NULL || y == NULL || nc == 0 || rows < (size_t)nc)
+		goto out;
+	if (hys_simulate(&zm, d, z, NULL, NULL, NULL) != 0)
+		goto out;
+	for (r = 0, i = 0; i < d->n; i += stride, r++) {
+		double u = d->u[i], q[HYS_NP];
+
+		/* the force of the fixed coefficients, to be taken off */
+		for (j = 0; j < HYS_NP; j++)
+			q[j] = m->p[j][0] + u * (m->p[j][1] + u * m->p[j][2]);
+		fx = 0;
+		for (j = 0; j < HYS_NP; j++)
+			for (k = 0; k < 3; k++) {
+				up = k == 0 ? 1 : k == 1 ? u : u * u;
+				if (F->free[j][k])
+					continue;
+				if (j == HP_ALPHA)
+					fx += m->p[j][k] * up * z[i];
+				else if (j == HP_C0)
+					fx += m->p[j][k] * up * d->v[i];
+				else if (j == kj)
+					fx += m->p[j][k] * up * d->x[i];
+				else if (j == HP_F0)
+					fx += m->p[j][k] * up;
+			}
+		(void)q;
+		for (c = 0; c < nc; c++) {
+			j = col[c][0];
+			k = col[c][1];
+			up = k == 0 ? 1 : k == 1 ? u : u * u;
+			a[r * (size_t)nc + (size_t)c] = up * (j == HP_ALPHA ? z[i] :
+			    j == HP_C0 ? d->v[i] : j == kj ? d->x[i] : 1);
+		}
+		y[r] = d->f[i] - fx;
+	}
+	if (linalg_qr_lsq(a, rows, (size_t)nc, y, coef, &res, NULL, work) != 0) {
+		res = HUGE_VAL;
+		goto out;
+	}
+	res = res * res * (double)stride;
+	for (c = 0; c < nc; c++)
+		m->p[col[c][0]][col[c][1]] = coef[c];
+	/* alpha and c0 may not start below their bounds */
+	for (c = 0; c < nc; c++) {
+		j = col[c][0];
+		k = col[c][1];
+		if (m->p[j][k] < F->lo[j][k])
+			m->p[j][k] = F->lo[j][k];
+	}
+	if (m->kind == HYS_SPENCER && F->free[HP_C1][0]) {
+		double vmax = 0;
+
+		for (i = 0; i < d->n; i++)
+			vmax = fmax(vmax, fabs(d->v[i]));
+		for (k = 0; k < 3; k++)
+			if (F->free[HP_C1][k])
+				m->p[HP_C1][k] = m->p[HP_C0][k] +
+				    m->p[HP_ALPHA][k] / (0.1 * vmax);
+	}
+out:
+	free(z);
+	free(a);
+	free(y);
+	return res;
+}
+
 int
 hys_fit_run(const struct hys_data *d, struct hys_fit *F, char *err,
     size_t esz)
@@ -594,8 +716,9 @@ hys_fit_run(const struct hys_data *d, struct hys_fit *F, char *err,
 	struct acc *a = NULL, *b = NULL, *best = NULL;
 	struct hys_model m0, bestm;
 	double th[NPMAX], bestth[NPMAX], lo[NPMAX], hi[NPMAX], L[NPMAX * NPMAX];
-	double work[3 * NPMAX], scale[3] = { 1, 0.2, 5 };
-	int np, i, j, s, nstart, nfree, idx[NPMAX], rc = -1;
+	double work[3 * NPMAX], gssr[NGRID];
+	struct hys_model gm[NGRID];
+	int np, i, j, s, g, gord[NGRID], nstart, nfree, idx[NPMAX], rc = -1;
 
 	map_build(F, &tm);
 	np = tm.np;
@@ -634,17 +757,32 @@ hys_fit_run(const struct hys_data *d, struct hys_fit *F, char *err,
 			goto out;
 		}
 	}
-	/* several starts, A scaled (how fast z rises: the one starting value
-	 * the records say least about); a few iterations each, then the best
-	 * one on to convergence */
+	/*
+	 * Starting points: for each A of a grid (how fast z rises: what the
+	 * records say least about at the start), z of the Bouc-Wen
+	 * equation with the device's velocity, and the coefficients in
+	 * which the force is then linear by least squares (exact for
+	 * Bouc-Wen, Spencer's limit c1 >> c0 otherwise); the best few a few
+	 * iterations each, then the best of those on to convergence.
+	 */
 	m0 = F->m;
 	nstart = F->starts < 1 ? 1 : F->starts > 3 ? 3 : F->starts;
+	for (g = 0; g < NGRID; g++) {
+		gm[g] = m0;
+		gssr[g] = linear_start(d, F, m0.p[HP_A][0] * pow(5, (g - 3) / 2.0),
+		    &gm[g]);
+		gord[g] = g;
+	}
+	for (g = 1; g < NGRID; g++)
+		for (s = g; s > 0 && gssr[gord[s]] < gssr[gord[s - 1]]; s--) {
+			int t = gord[s];
+
+			gord[s] = gord[s - 1];
+			gord[s - 1] = t;
+		}
 	best->ssr = HUGE_VAL;
 	for (s = 0; s < nstart; s++) {
-		F->m = m0;
-		F->m.p[HP_A][0] *= scale[s];
-		F->m.p[HP_BETA][0] *= scale[s];
-		F->m.p[HP_GAMMA][0] *= scale[s];
+		F->m = gm[gord[s]];
 		theta_get(&F->m, &tm, th);
 		for (i = 0; i < np; i++)
 			th[i] = clampd(th[i], lo[i], hi[i]);
@@ -844,9 +982,9 @@ hys_fit_defaults(struct hys_fit *F, int kind, int order,
 		F->m.p[HP_K0][0] = lin == 0 ? coef[2 * order + 2] : 0;
 	}
 	/* z normalised (gamma + beta = A, |z| <= 1): z rises over a stroke
-	 * of about 2 / A; start at a fiftieth of the largest stroke */
+	 * of about 2 / A; start at a tenth of the largest stroke */
 	F->free[HP_A][0] = F->free[HP_BETA][0] = F->free[HP_N][0] = 1;
-	F->m.p[HP_A][0] = 100 / xmax;
+	F->m.p[HP_A][0] = 20 / xmax;
 	F->m.p[HP_BETA][0] = 0.5 * F->m.p[HP_A][0];
 	F->m.p[HP_GAMMA][0] = 0.5 * F->m.p[HP_A][0];
 	F->m.p[HP_N][0] = 2;
