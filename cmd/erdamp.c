@@ -7,6 +7,7 @@
  * equivalent damping (6.11) of a force-displacement record.  --generate:
  * the dissertation's test motions.  Frames and signs: lib/damper.h.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -122,7 +123,6 @@ static void	use_params(void);
 static void	check_params(struct erk *);
 static int	odd_count(double);
 static double	option_positive(const char *, const char *);
-static const char *column_list(const struct erk *, char *, size_t);
 static void	force_record(struct erk *);
 static int	get_damper(struct erk *, struct damper *);
 static int	run_loops(struct erk *);
@@ -158,7 +158,6 @@ option_positive(const char *name, const char *arg)
 static int
 opt(int c, const char *arg)
 {
-	char *end;
 	size_t i;
 	long w;
 
@@ -177,8 +176,7 @@ opt(int c, const char *arg)
 			erk_usage("--hysteresis: must be >= 0: '%s'", arg);
 		return 0;
 	case OPT_WINDOW:
-		w = strtol(arg, &end, 10);
-		if (*arg == '\0' || *end != '\0' || w < 1 || w > 64)
+		if (erk_whole(arg, strlen(arg), 1, 64, &w) != 0)
 			erk_usage("--window: a number of records from 1 to "
 			    "64, not '%s'", arg);
 		window = (int)w;
@@ -224,10 +222,10 @@ opt(int c, const char *arg)
 		return 0;
 	case OPT_SEED:
 		gen_opt = "--seed";
-		motion.seed = strtoull(arg, &end, 10);
-		if (*arg == '\0' || *end != '\0' || *arg == '-')
-			erk_usage("--seed: a whole number >= 0, not '%s'",
-			    arg);
+		if (erk_whole(arg, strlen(arg), 0, LONG_MAX, &w) != 0)
+			erk_usage("--seed: a whole number from 0 to %ld, not "
+			    "'%s'", LONG_MAX, arg);
+		motion.seed = (uint64_t)w;
 		return 0;
 	}
 	return -1;
@@ -266,30 +264,13 @@ odd_count(double n)
 	return n >= 1 && n <= 1e6 && n == floor(n) && fmod(n, 2) == 1;
 }
 
-/* "a, b, c" for messages about missing columns */
-static const char *
-column_list(const struct erk *e, char *buf, size_t size)
-{
-	size_t i, n = 0;
-
-	buf[0] = '\0';
-	for (i = 0; i < e->nnames && n + 80 < size; i++)
-		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
-		    e->names[i]);
-	if (i < e->nnames)
-		snprintf(buf + n, size - n, ", ...");
-	return buf;
-}
-
 /* The combinations a column list can only be checked against. */
 static void
 check_params(struct erk *e)
 {
-	char have[1024];
-
 	if (!erk_have(&par[P_HI]) && !erk_have(&par[P_HO]))
-		die("missing column hi or ho (or option --hi or --ho); the "
-		    "columns are: %s", column_list(e, have, sizeof(have)));
+		erk_missing(e, "hi,ho", "missing column hi or ho (or option "
+		    "--hi or --ho)");
 	if (erk_have(&par[P_TAU_Y])) {
 		if (erk_have(&par[P_ALPHA]) || erk_have(&par[P_BETA]))
 			erk_usage("tau_y and the power law (alpha, beta) "
@@ -297,17 +278,15 @@ check_params(struct erk *e)
 	} else {
 		if (!erk_have(&par[P_ALPHA]) || !erk_have(&par[P_BETA]) ||
 		    !erk_have(&par[P_E]))
-			die("missing column tau_y (or option --tau_y), or "
-			    "alpha, beta and E for tau_y = alpha |E|^beta; the "
-			    "columns are: %s", column_list(e, have,
-			    sizeof(have)));
+			erk_missing(e, "tau_y,alpha,beta,E", "missing column "
+			    "tau_y (or option --tau_y), or alpha, beta and E "
+			    "for tau_y = alpha |E|^beta");
 		power_law = 1;
 	}
 	derive = window > 0 || !erk_have(&par[P_V]);
 	if (derive && (!erk_have(&par[P_T]) || !erk_have(&par[P_X])))
-		die("missing column v (or option --v), or columns t and x to "
-		    "derive it from; the columns are: %s", column_list(e, have,
-		    sizeof(have)));
+		erk_missing(e, "v,t,x", "missing column v (or option --v), or "
+		    "columns t and x to derive it from");
 	if (window > 0 && par[P_V].optset)
 		erk_usage("--window derives v from t and x: not with --v");
 }

@@ -512,14 +512,15 @@ read_records(struct erk *e, struct cheb_acc *acc)
 
 	if (derive >= 0 && !erk_have(&par[vpar[derive]])) {
 		if (!erk_have(&par[p_t]) || !erk_have(&par[p_x]))
-			die("missing column v (or columns t and x to derive "
-			    "it)");
+			erk_missing(e, "v,t,x", "missing column v (or columns "
+			    "t and x to derive it)");
 		derived = 1;
 	}
 	for (d = 0; d < nnames; d++)
 		if (d != derive && !erk_have(&par[vpar[d]]))
-			die("missing column %s (or option --%s)",
-			    par[vpar[d]].colname, names[d]);
+			erk_missing(e, par[vpar[d]].colname, "missing column "
+			    "%s (or option --%s)", par[vpar[d]].colname,
+			    names[d]);
 	while (erk_next(e)) {
 		for (d = 0, cl = 0; d < nnames; d++) {
 			x[d] = d == derive && derived ? erk_velocity(e,

@@ -102,7 +102,6 @@ static int
 opt(int c, const char *arg)
 {
 	size_t i;
-	char *end;
 
 	switch (c) {
 	case OPT_SOLVE:
@@ -118,9 +117,7 @@ opt(int c, const char *arg)
 		dimensionless = 1;
 		return 0;
 	case OPT_PROFILE:
-		profile = strtol(arg, &end, 10);
-		if (*arg == '\0' || *end != '\0' || profile < 1 ||
-		    profile > 10000000)
+		if (erk_whole(arg, strlen(arg), 1, 10000000, &profile) != 0)
 			erk_usage("--profile: a number of intervals from 1 "
 			    "to 1e7, not '%s'", arg);
 		return 0;

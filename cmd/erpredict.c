@@ -113,7 +113,7 @@ static int
 opt(int c, const char *arg)
 {
 	char *end;
-	long n;
+	long n, m;
 
 	switch (c) {
 	case OPT_MODEL:
@@ -143,21 +143,22 @@ opt(int c, const char *arg)
 		emax = erk_parse_option_number("--emax", arg);
 		return 0;
 	case OPT_GRID:
-		gridn[0] = (int)strtol(arg, &end, 10);
-		if (*end != 'x' || gridn[0] < 2 || gridn[0] > 100000)
+		/* each side through the checked parser: 4294967298x3 is
+		   out of range, not 2x3 */
+		if ((end = strchr(arg, 'x')) == NULL ||
+		    erk_whole(arg, (size_t)(end - arg), 2, 100000, &n) != 0 ||
+		    erk_whole(end + 1, strlen(end + 1), 2, 100000,
+		    &m) != 0)
 			erk_usage("--grid: NxM with N, M from 2 to 1e5, not "
 			    "'%s'", arg);
-		gridn[1] = (int)strtol(end + 1, &end, 10);
-		if (*end != '\0' || gridn[1] < 2 || gridn[1] > 100000)
-			erk_usage("--grid: NxM with N, M from 2 to 1e5, not "
-			    "'%s'", arg);
+		gridn[0] = (int)n;
+		gridn[1] = (int)m;
 		return 0;
 	case OPT_AT:
 		at_list = xstrdup(arg);
 		return 0;
 	case OPT_WINDOW:
-		n = strtol(arg, &end, 10);
-		if (*arg == '\0' || *end != '\0' || n < 1 || n > 64)
+		if (erk_whole(arg, strlen(arg), 1, 64, &n) != 0)
 			erk_usage("--window: 1 to 64 records, not '%s'", arg);
 		window = (int)n;
 		return 0;
@@ -275,16 +276,21 @@ main(int argc, char **argv)
 	}
 	for (d = 0; d < model.nvar; d++)
 		if (d != derive && !erk_have(&par[vpar[d]]))
-			die("missing column %s, a variable of the model",
-			    model.name[d]);
+			erk_missing(&e, par[vpar[d]].colname, "missing column "
+			    "%s, a variable of the model",
+			    par[vpar[d]].colname);
 	if (derive >= 0 && !erk_have(&par[vpar[derive]]) &&
 	    (!erk_have(&par[p_t]) || !erk_have(&par[p_x])))
-		die("missing column %s (or columns %s and %s to derive it)",
-		    model.name[derive], par[p_t].name, par[p_x].name);
+		erk_missing(&e, model.name[derive], "missing column %s (or "
+		    "columns %s and %s to derive it)", model.name[derive],
+		    par[p_t].name, par[p_x].name);
 	if (summary && !erk_have(&par[p_target]))
-		die("--summary needs the measured %s column", model.target);
+		erk_missing(&e, par[p_target].colname, "missing column %s "
+		    "(--summary needs the measured target)",
+		    par[p_target].colname);
 	if (p_group >= 0 && !erk_have(&par[p_group]))
-		die("missing column %s (--summary-by)", summary_by);
+		erk_missing(&e, summary_by, "missing column %s (--summary-by)",
+		    summary_by);
 	snprintf(name[0], sizeof(name[0]), "%s_hat", model.target);
 	snprintf(name[1], sizeof(name[1]), "%s_%s", model.target,
 	    fwd_path ? "clamp" : "res");

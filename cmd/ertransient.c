@@ -310,8 +310,9 @@ main(int argc, char **argv)
 		erk_usage("give the flow once: U0, Q or dpdx (%s)", solve ?
 		    "Q or dpdx with --solve" : "columns or options");
 	if (nflow == 0 && (solve || bingham || nptimes || history))
-		die("missing the flow: a column or option %s", solve ?
-		    "Q or dpdx" : "U0, Q (with b) or dpdx");
+		erk_missing(&e, solve ? "Q,dpdx" : "U0,Q,dpdx", "missing the "
+		    "flow: a column or option %s", solve ? "Q or dpdx" :
+		    "U0, Q (with b) or dpdx");
 	if (erk_have(&par[P_E]) && !erk_have(&par[P_TAU_Y]) &&
 	    (!erk_have(&par[P_ALPHA]) || !erk_have(&par[P_BETA])))
 		die("E needs alpha and beta (tau_y = alpha E^beta)");

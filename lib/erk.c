@@ -3,6 +3,7 @@
  * record loop, errors.  See erk.h for the shape of a program.
  */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -85,6 +86,8 @@ static int	parse_param(const struct rec_reader *, const struct erk_param *,
 		    double *, char *, size_t);
 static void	bad_option(const struct option *, const char *)
 		    __attribute__((noreturn));
+static const char *option_near(const struct option *, const char *, size_t);
+static const char *column_list(const struct erk *, char *, size_t);
 static void	check_value(const struct erk_param *);
 static int	close_stdout(void);
 static void	check_results(struct erk *);
@@ -128,16 +131,50 @@ erk_parse_option_number(const char *opt, const char *arg)
 	}
 }
 
+/*
+ * The one parser of whole numbers in options: the n bytes at s are an
+ * optional '-' and decimal digits, nothing else (no space, no '+', no
+ * exponent), from lo to hi.  0 with *v set, or -1.  Every count, size
+ * and seed of every program comes through here, so "4294967298" is out
+ * of range rather than 2 after a cast.
+ */
+int
+erk_whole(const char *s, size_t n, long lo, long hi, long *v)
+{
+	unsigned long x = 0, lim;
+	size_t i = 0;
+	int neg = 0;
+
+	if (n > 0 && s[0] == '-') {
+		neg = 1;
+		i = 1;
+	}
+	if (i == n)
+		return -1;
+	lim = neg ? (unsigned long)LONG_MAX + 1 : (unsigned long)LONG_MAX;
+	for (; i < n; i++) {
+		if (s[i] < '0' || s[i] > '9')
+			return -1;
+		if (x > (lim - (unsigned long)(s[i] - '0')) / 10)
+			return -1;	/* beyond a long */
+		x = 10 * x + (unsigned long)(s[i] - '0');
+	}
+	if (neg)
+		*v = x == (unsigned long)LONG_MAX + 1 ? LONG_MIN : -(long)x;
+	else
+		*v = (long)x;
+	if (*v < lo || *v > hi)
+		return -1;
+	return 0;
+}
+
 /* A whole number option from lo to hi, or a usage error. */
 long
 erk_parse_option_count(const char *opt, const char *arg, long lo, long hi)
 {
-	char *end;
 	long v;
 
-	errno = 0;
-	v = strtol(arg, &end, 10);
-	if (*arg == '\0' || *end != '\0' || errno || v < lo || v > hi)
+	if (erk_whole(arg, strlen(arg), lo, hi, &v) != 0)
 		erk_usage("%s: a whole number from %ld to %ld, not '%s'", opt,
 		    lo, hi, arg);
 	return v;
@@ -148,7 +185,7 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 {
 	struct option *lo;
 	size_t nprog = 0, i, n;
-	char *so, *end;
+	char *so;
 	long v;
 	int c;
 
@@ -237,10 +274,7 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 			break;
 		}
 		case 'p':
-			errno = 0;
-			v = strtol(optarg, &end, 10);
-			if (*optarg == '\0' || *end != '\0' || v < 1 ||
-			    v > 17)
+			if (erk_whole(optarg, strlen(optarg), 1, 17, &v) != 0)
 				erk_usage("-p: precision must be 1 to 17 "
 				    "significant digits: '%s'", optarg);
 			e->prec = (int)v;
@@ -301,9 +335,18 @@ apply_lists(struct erk *e)
 					n += snprintf(buf + n, sizeof(buf) -
 					    (size_t)n, "%s%s", i ? ", " : "",
 					    e->spec->par[i].name);
+				const char *pn[MAXOPTS], *near;
+
+				for (i = 0; i < e->spec->npar && i < MAXOPTS;
+				    i++)
+					pn[i] = e->spec->par[i].name;
+				near = nearest_name(item, (size_t)(eq - item),
+				    pn, i);
 				erk_usage("%s: %s has no quantity '%.*s' (it "
-				    "has %s)", k ? "--unit" : "--map",
-				    e->spec->name, (int)(eq - item), item, buf);
+				    "has %s)%s%s%s", k ? "--unit" : "--map",
+				    e->spec->name, (int)(eq - item), item, buf,
+				    near ? "; did you mean " : "",
+				    near ? near : "", near ? "?" : "");
 			}
 			if (k == 0) {
 				p->colname = eq + 1;
@@ -360,6 +403,8 @@ check_value(const struct erk_param *p)
 static void
 bad_option(const struct option *lo, const char *arg)
 {
+	const struct option *lo0 = lo;
+	const char *near;
 	size_t n;
 
 	if (arg != NULL && strncmp(arg, "--", 2) == 0) {
@@ -371,6 +416,10 @@ bad_option(const struct option *lo, const char *arg)
 				erk_usage("option --%s %s", lo->name,
 				    lo->has_arg ? "needs a value" :
 				    "takes no value");
+		near = option_near(lo0, arg, n);
+		if (near)
+			erk_usage("unknown option --%.*s; did you mean --%s?",
+			    (int)n, arg, near);
 		erk_usage("unknown or ambiguous option --%.*s", (int)n, arg);
 	}
 	if (optopt > 0 && optopt < 256 && strchr("dp", optopt))
@@ -378,6 +427,19 @@ bad_option(const struct option *lo, const char *arg)
 	if (optopt > 0 && optopt < 256)
 		erk_usage("unknown option -%c", optopt);
 	erk_usage("unknown option '%s'", arg ? arg : "");
+}
+
+/* the option name nearest to the n bytes at s, or NULL */
+static const char *
+option_near(const struct option *lo, const char *s, size_t n)
+{
+	const char *names[MAXOPTS];
+	size_t k = 0;
+
+	for (; lo->name && k < MAXOPTS; lo++)
+		if (lo->name[0] != '\001')
+			names[k++] = lo->name;
+	return nearest_name(s, n, names, k);
 }
 
 static struct erk_param *
@@ -677,20 +739,63 @@ read_header(struct erk *e)
 	return 1;
 }
 
+/* "a, b, c": the input's columns, for messages */
+static const char *
+column_list(const struct erk *e, char *buf, size_t size)
+{
+	size_t i, n = 0;
+
+	buf[0] = '\0';
+	for (i = 0; i < e->nnames && n + 80 < size; i++)
+		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
+		    e->names[i]);
+	if (i < e->nnames)
+		snprintf(buf + n, size - n, ", ...");
+	return buf;
+}
+
+/*
+ * The one missing-column message: what is missing (fmt), the columns
+ * there are, and the nearest column to one of the names wanted (a
+ * comma-separated list) when only case or a letter differs.
+ */
+void
+erk_missing(const struct erk *e, const char *want, const char *fmt, ...)
+{
+	char head[512], have[1024], hint[256];
+	const char *w, *c, *near = NULL;
+	va_list ap;
+	size_t n;
+
+	va_start(ap, fmt);
+	vsnprintf(head, sizeof(head), fmt, ap);
+	va_end(ap);
+	hint[0] = '\0';
+	for (w = want; w && *w && near == NULL; w = *c ? c + 1 : c) {
+		c = w + strcspn(w, ",");
+		n = (size_t)(c - w);
+		near = nearest_name(w, n, (const char *const *)e->names,
+		    e->nnames);
+		if (near && strchr(want, ','))
+			snprintf(hint, sizeof(hint), "; did you mean %s for "
+			    "%.*s?", near, (int)n, w);
+		else if (near)
+			snprintf(hint, sizeof(hint), "; did you mean %s?",
+			    near);
+	}
+	if (e->nnames == 0)
+		die("%s; the input has no columns", head);
+	die("%s; the columns are: %s%s", head, column_list(e, have,
+	    sizeof(have)), hint);
+}
+
 /* Find each quantity's column. */
 static void
 resolve(struct erk *e)
 {
-	char have[1024];
-	size_t i, j, n = 0;
+	size_t i, j;
 	int col;
 
-	have[0] = '\0';
-	for (i = 0; i < e->nnames && n < sizeof(have) - 80; i++)
-		n += (size_t)snprintf(have + n, sizeof(have) - n, "%s%s",
-		    i ? ", " : "", e->names[i]);
-	if (i < e->nnames)
-		snprintf(have + n, sizeof(have) - n, ", ...");
 	for (i = 0; i < e->spec->npar; i++) {
 		struct erk_param *p = &e->spec->par[i];
 
@@ -711,10 +816,10 @@ resolve(struct erk *e)
 			    "option --%s", p->name, p->colname, p->name);
 		if (col < 0 && !p->optset && (p->flags & PAR_REQUIRED)) {
 			if (p->flags & PAR_NOOPTION)
-				die("missing column %s; the columns are: %s",
-				    p->colname, have);
-			die("missing column %s (or option --%s); the columns "
-			    "are: %s", p->colname, p->name, have);
+				erk_missing(e, p->colname, "missing column %s",
+				    p->colname);
+			erk_missing(e, p->colname, "missing column %s (or "
+			    "option --%s)", p->colname, p->name);
 		}
 		p->col = col;
 	}

@@ -129,6 +129,7 @@ void	erk_init(struct erk *, const struct erk_spec *, int, char **);
 void	erk_usage(const char *, ...) __attribute__((noreturn,
 	    format(printf, 1, 2)));
 double	erk_parse_option_number(const char *opt, const char *arg);
+int	erk_whole(const char *s, size_t n, long lo, long hi, long *v);
 long	erk_parse_option_count(const char *opt, const char *arg, long lo,
 	    long hi);
 int	erk_open(struct erk *);
@@ -138,6 +139,10 @@ const char *erk_text(const struct erk *, const struct erk_param *, size_t *);
 int	erk_next(struct erk *);
 double	erk_get(struct erk *, struct erk_param *);
 int	erk_have(const struct erk_param *);
+/* the missing-column error of every program (see erk.c): fmt says what
+   is missing, want lists the names looked for, comma-separated */
+void	erk_missing(const struct erk *, const char *want, const char *fmt,
+	    ...) __attribute__((noreturn, format(printf, 3, 4)));
 void	erk_fail(struct erk *, const struct erk_param *, const char *, ...)
 	    __attribute__((format(printf, 3, 4)));
 int	erk_failed(const struct erk *);

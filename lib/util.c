@@ -6,6 +6,9 @@
 
 #include "util.h"
 
+static int	lower(int);
+static int	near_rank(const char *, size_t, const char *);
+
 const char *progname = "erkit";
 void (*die_hook)(void);
 
@@ -77,4 +80,76 @@ grow(size_t cap, size_t need, size_t min)
 		cap *= 2;
 	}
 	return cap;
+}
+
+static int
+lower(int c)
+{
+	return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c;
+}
+
+/* 0: the same; 1: the same but for case; 2: one edit apart; 3: farther */
+static int
+near_rank(const char *a, size_t an, const char *b)
+{
+	size_t bn = strlen(b), i, j, d;
+	const char *l, *s;
+	size_t ln, sn;
+
+	if (an == bn && memcmp(a, b, an) == 0)
+		return 0;
+	for (i = 0; i < an && i < bn && lower(a[i]) == lower(b[i]); i++)
+		;
+	if (i == an && i == bn)
+		return 1;
+	if ((an > bn ? an : bn) < 3)
+		return 3;
+	if (an == bn) {
+		/* one letter changed, or two neighbours swapped */
+		for (j = i + 1, d = 1; j < an; j++)
+			d += lower(a[j]) != lower(b[j]);
+		if (d == 1)
+			return 2;
+		if (i + 1 < an && lower(a[i]) == lower(b[i + 1]) &&
+		    lower(a[i + 1]) == lower(b[i])) {
+			for (j = i + 2; j < an; j++)
+				if (lower(a[j]) != lower(b[j]))
+					return 3;
+			return 2;
+		}
+		return 3;
+	}
+	if (an + 1 == bn || bn + 1 == an) {
+		/* one letter more in the longer: skip it at i */
+		l = an > bn ? a : b;
+		ln = an > bn ? an : bn;
+		s = an > bn ? b : a;
+		sn = an > bn ? bn : an;
+		for (j = i; j < sn; j++)
+			if (lower(s[j]) != lower(l[j + 1]))
+				return 3;
+		return ln == sn + 1 ? 2 : 3;
+	}
+	return 3;
+}
+
+const char *
+nearest_name(const char *s, size_t len, const char *const *cand, size_t n)
+{
+	const char *best = NULL;
+	int r, rbest = 3;
+	size_t i;
+
+	for (i = 0; i < n; i++) {
+		if (cand[i] == NULL)
+			continue;
+		r = near_rank(s, len, cand[i]);
+		if (r == 0)
+			return NULL;	/* it is there: nothing to suggest */
+		if (r < rbest) {
+			rbest = r;
+			best = cand[i];
+		}
+	}
+	return best;
 }

@@ -17,5 +17,14 @@ void	*xmalloc(size_t);
 void	*xrealloc(void *, size_t);
 char	*xstrdup(const char *);
 size_t	grow(size_t cap, size_t need, size_t min);
+/*
+ * For "did you mean": the name among cand[0..n) nearest to the len bytes
+ * at s.  One that differs only in case comes first; then, for names of
+ * three characters or more, one that differs (ignoring case) by a letter
+ * changed, added or dropped, or two neighbours swapped.  NULL when there
+ * is none, or when s is itself a candidate.
+ */
+const char *nearest_name(const char *s, size_t len, const char *const *cand,
+	    size_t n);
 
 #endif
