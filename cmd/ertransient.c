@@ -300,8 +300,6 @@ main(int argc, char **argv)
 	if (e.argi < argc)
 		erk_usage("unexpected argument '%s'", argv[e.argi]);
 	use_params();
-	if (nptimes || history)
-		e.nopass = 1;
 	if (!erk_open(&e))
 		return erk_close(&e);
 	nflow = (size_t)erk_have(&par[P_U0]) + (size_t)erk_have(&par[P_Q]) +
@@ -453,7 +451,8 @@ put_times(struct erk *e, struct tr_series *ser, double th)
 	}
 }
 
-/* one gnuplot block per time: y across the gap, u */
+/* one gnuplot block per time: y across the gap, u; each row after the
+   record's own fields, so the blocks of several records tell apart */
 static void
 put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
     double U0)
@@ -484,7 +483,7 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 			erk_num(e, 1, tau);
 			erk_num(e, 2, y);
 			erk_num(e, 3, U0 * u);
-			erk_row(e);
+			erk_record_row(e);
 		}
 	}
 	if (verbose)
@@ -492,7 +491,7 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 		    "<= %g U0)", erk_line(e), Kmax, accuracy);
 }
 
-/* the centre velocity on a log grid of time */
+/* the centre velocity on a log grid of time, after the record's fields */
 static void
 put_history(struct erk *e, struct tr_series *ser, double th, double U0)
 {
@@ -521,7 +520,7 @@ put_history(struct erk *e, struct tr_series *ser, double th, double U0)
 		erk_num(e, 1, tau);
 		erk_num(e, 2, U0 * u);
 		erk_num(e, 3, u / 1.5);
-		erk_row(e);
+		erk_record_row(e);
 	}
 	if (verbose)
 		warnx("line %ld: history with up to %ld series terms (error "
