@@ -20,7 +20,7 @@
 
 enum {
 	P_PLATES, P_THICK, P_L, P_B, P_HI, P_HO, P_ETA, P_TAU_Y, P_ALPHA,
-	P_BETA, P_E, P_V, P_T, P_X, P_F, NPAR
+	P_BETA, P_E, P_V, P_T, P_X, P_F, P_BY, NPAR
 };
 
 static struct erk_param par[NPAR] = {
@@ -44,6 +44,8 @@ static struct erk_param par[NPAR] = {
 	PARAM("t", DIM_TIME, PAR_NOOPTION, 0, "time"),
 	PARAM("x", DIM_LENGTH, PAR_NOOPTION, 0, "displacement"),
 	PARAM("f", DIM_FORCE, PAR_NOOPTION, 0, "force (--loops; see --force)"),
+	PARAM("by", DIM_ONE, PAR_NOOPTION | PAR_NONFINITE, 0,
+	    "--loops: the column named by --by (text)"),
 };
 
 enum {
@@ -54,9 +56,19 @@ static const char *outnames[NOUT] = {
 	"v", "V", "Qi", "Qo", "dpdx", "dp", "f_model", "f_equal", "f0", "range"
 };
 
-enum { L_CYCLE, L_TSTART, L_PERIOD, L_AMP, L_WD, L_CEQ, L_FMAX, L_FMIN, NL };
-static const char *const loopnames[NL] = {
-	"cycle", "t_start", "period", "amp", "wd", "c_eq", "f_max", "f_min"
+enum { L_BY, L_CYCLE, L_TSTART, L_PERIOD, L_AMP, L_WD, L_CEQ, L_FMAX, L_FMIN,
+	NL };
+static const char *loopnames[NL] = {
+	NULL, "cycle", "t_start", "period", "amp", "wd", "c_eq", "f_max",
+	"f_min"
+};
+
+/* --loops: a test, the records between restarts of time (or changes of
+   the --by label) */
+struct test {
+	size_t first, n;	/* its samples */
+	long line;		/* of its first record */
+	char *label;		/* --by, or NULL */
 };
 
 enum { G_T, G_X, G_V, G_E, NG };
@@ -75,11 +87,12 @@ static struct damper_motion motion = {
 };
 static int field_set;
 static const char *gen_opt;	/* a --generate option given, for messages */
+static const char *bycol;	/* --by */
 
 enum {
 	OPT_LOOPS = 512, OPT_FORCE, OPT_HYST, OPT_WINDOW, OPT_GENERATE,
 	OPT_RATE, OPT_DURATION, OPT_PERIOD, OPT_AMP, OPT_FMAX, OPT_FIELD,
-	OPT_SEED
+	OPT_SEED, OPT_BY
 };
 static const struct option longopts[] = {
 	{ "loops", no_argument, NULL, OPT_LOOPS },
@@ -94,6 +107,7 @@ static const struct option longopts[] = {
 	{ "fmax", required_argument, NULL, OPT_FMAX },
 	{ "field", required_argument, NULL, OPT_FIELD },
 	{ "seed", required_argument, NULL, OPT_SEED },
+	{ "by", required_argument, NULL, OPT_BY },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -104,6 +118,9 @@ static const char options_help[] =
 "  --loops               one row per complete cycle of t, x and a force:\n"
 "                        cycle, t_start, period, amp, wd, c_eq, f_max, f_min\n"
 "  --force NAME          the force column for --loops (default f)\n"
+"  --by COL              --loops: a new test where the text of column COL\n"
+"                        changes (as where time restarts), COL first in\n"
+"                        each cycle's row\n"
 "  --hysteresis H        --loops: x must fall H (m) below its mean before\n"
 "                        the next upward crossing counts (default 0)\n"
 "  --generate KIND       write a test motion t, x, v (and E): sine (period\n"
@@ -133,7 +150,7 @@ static const struct erk_spec spec = {
 	"usage: erdamp --plates N --thick T --l L --b B --hi H [--ho H]\n"
 	"              --eta ETA (--tau_y TY | --alpha A --beta B) [options]"
 	" < records\n"
-	"       erdamp --loops [--force NAME] [options] < records\n"
+	"       erdamp --loops [--force NAME] [--by COL] [options] < records\n"
 	"       erdamp --generate sine|triangle|random [options]",
 	"The mixed-mode parallel-plate ER damper: N plates moving at v inside "
 	"a\ncase, N - 1 inner gaps hi and 2 outer gaps ho.  Per record: the "
@@ -169,6 +186,11 @@ opt(int c, const char *arg)
 		return 0;
 	case OPT_FORCE:
 		par[P_F].colname = arg;
+		return 0;
+	case OPT_BY:
+		if (*arg == '\0')
+			erk_usage("--by: a column name");
+		bycol = arg;
 		return 0;
 	case OPT_HYST:
 		hyst = erk_parse_option_number("--hysteresis", arg);
@@ -241,6 +263,11 @@ use_params(void)
 		par[P_T].flags |= PAR_USED | PAR_REQUIRED;
 		par[P_X].flags |= PAR_USED | PAR_REQUIRED;
 		par[P_F].flags |= PAR_USED | PAR_REQUIRED;
+		if (bycol) {
+			par[P_BY].colname = bycol;
+			par[P_BY].flags |= PAR_USED | PAR_REQUIRED;
+			loopnames[L_BY] = bycol;
+		}
 		return;
 	}
 	if (mode == MODE_GENERATE)
@@ -300,9 +327,9 @@ main(int argc, char **argv)
 	if (e.argi < argc)
 		erk_usage("unexpected argument '%s'", argv[e.argi]);
 	use_params();
-	if (mode != MODE_LOOPS && (hyst > 0 ||
+	if (mode != MODE_LOOPS && (hyst > 0 || bycol ||
 	    strcmp(par[P_F].colname, "f") != 0))
-		erk_usage("--force and --hysteresis go with --loops");
+		erk_usage("--force, --hysteresis and --by go with --loops");
 	if (mode != MODE_GENERATE && gen_opt)
 		erk_usage("%s goes with --generate", gen_opt);
 	if (mode == MODE_GENERATE)
@@ -409,14 +436,24 @@ force_record(struct erk *e)
 		erk_num(e, O_RANGE, s.f / s0.f);
 }
 
-/* --loops: read t, x, f whole, then one row per complete cycle. */
+/*
+ * --loops: read t, x, f whole, split into tests where time goes back (the
+ * records of several tests joined end to end, as erfit's velocity windows
+ * split them) or the --by label changes, then one row per complete cycle
+ * of each test.
+ */
 static int
 run_loops(struct erk *e)
 {
 	struct damper_cycle *cyc;
 	struct damper_cycles_info info;
+	struct test *tests = NULL;
 	double *t = NULL, *x = NULL, *f = NULL, tt, xx, ff;
-	size_t n = 0, cap = 0, nc, i;
+	size_t n = 0, cap = 0, ntest = 0, tcap = 0, nc, i, k, ncyc = 0, nnone;
+	const char *lab;
+	char where[256];
+	size_t len;
+	int newtest;
 
 	e->readonly = 1;
 	if (!erk_open(e))
@@ -425,7 +462,11 @@ run_loops(struct erk *e)
 		tt = erk_get(e, &par[P_T]);
 		xx = erk_get(e, &par[P_X]);
 		ff = erk_get(e, &par[P_F]);
-		if (!erk_failed(e) && n > 0 && !(tt > t[n - 1]))
+		lab = erk_text(e, &par[P_BY], &len);
+		newtest = ntest == 0 || tt < t[n - 1] || (bycol &&
+		    (strlen(tests[ntest - 1].label) != len ||
+		    memcmp(tests[ntest - 1].label, lab, len) != 0));
+		if (!erk_failed(e) && !newtest && !(tt > t[n - 1]))
 			erk_fail(e, &par[P_T], "time does not increase: %g "
 			    "after %g", tt, t[n - 1]);
 		if (!erk_failed(e)) {
@@ -435,35 +476,82 @@ run_loops(struct erk *e)
 				x = xrealloc(x, cap * sizeof(*x));
 				f = xrealloc(f, cap * sizeof(*f));
 			}
+			if (newtest) {
+				if (ntest == tcap) {
+					tcap = grow(tcap, ntest + 1, 16);
+					tests = xrealloc(tests, tcap *
+					    sizeof(*tests));
+				}
+				tests[ntest].first = n;
+				tests[ntest].n = 0;
+				tests[ntest].line = erk_line(e);
+				tests[ntest].label = NULL;
+				if (bycol) {
+					tests[ntest].label = xmalloc(len + 1);
+					memcpy(tests[ntest].label, lab, len);
+					tests[ntest].label[len] = '\0';
+				}
+				ntest++;
+			}
 			t[n] = tt;
 			x[n] = xx;
 			f[n] = ff;
 			n++;
+			tests[ntest - 1].n++;
 		}
 		erk_emit(e);
 	}
 	cyc = xmalloc((n / 2 + 1) * sizeof(*cyc));
-	nc = damper_cycles(t, x, f, n, hyst, cyc, n / 2 + 1, &info);
+	if (!bycol)
+		loopnames[L_BY] = NULL;
 	erk_columns(e, loopnames, NL);
-	for (i = 0; i < nc; i++) {
-		erk_num(e, L_CYCLE, (double)(i + 1));
-		erk_num(e, L_TSTART, cyc[i].t_start);
-		erk_num(e, L_PERIOD, cyc[i].period);
-		erk_num(e, L_AMP, cyc[i].amp);
-		erk_num(e, L_WD, cyc[i].wd);
-		erk_num(e, L_CEQ, cyc[i].c_eq);
-		erk_num(e, L_FMAX, cyc[i].f_max);
-		erk_num(e, L_FMIN, cyc[i].f_min);
-		erk_row(e);
+	memset(&info, 0, sizeof(info));
+	for (k = 0, nnone = 0; k < ntest; k++) {
+		i = tests[k].first;
+		nc = damper_cycles(t + i, x + i, f + i, tests[k].n, hyst, cyc,
+		    n / 2 + 1, &info);
+		for (i = 0; i < nc; i++) {
+			if (bycol)
+				erk_str(e, L_BY, tests[k].label);
+			erk_num(e, L_CYCLE, (double)(++ncyc));
+			erk_num(e, L_TSTART, cyc[i].t_start);
+			erk_num(e, L_PERIOD, cyc[i].period);
+			erk_num(e, L_AMP, cyc[i].amp);
+			erk_num(e, L_WD, cyc[i].wd);
+			erk_num(e, L_CEQ, cyc[i].c_eq);
+			erk_num(e, L_FMAX, cyc[i].f_max);
+			erk_num(e, L_FMIN, cyc[i].f_min);
+			erk_row(e);
+		}
+		if (ntest == 1) {
+			if (nc == 0)
+				warnx("no complete cycle: %zu upward crossing%s "
+				    "of the mean of x in %zu samples",
+				    info.ncross, info.ncross == 1 ? "" : "s", n);
+			else if (info.head || info.tail)
+				warnx("%zu complete cycle%s; left out the "
+				    "partial cycles before t = %g and after t "
+				    "= %g", nc, nc == 1 ? "" : "s",
+				    info.t_first, info.t_last);
+		} else if (nc == 0) {
+			nnone++;
+			where[0] = '\0';
+			if (bycol)
+				snprintf(where, sizeof(where), " (%s = %s)",
+				    bycol, tests[k].label);
+			warnx("no complete cycle in the test from line %ld%s: "
+			    "%zu upward crossing%s of the mean of x in %zu "
+			    "samples", tests[k].line, where, info.ncross,
+			    info.ncross == 1 ? "" : "s", tests[k].n);
+		}
 	}
-	if (nc == 0)
-		warnx("no complete cycle: %zu upward crossing%s of the mean "
-		    "of x in %zu samples", info.ncross,
-		    info.ncross == 1 ? "" : "s", n);
-	else if (info.head || info.tail)
-		warnx("%zu complete cycle%s; left out the partial cycles "
-		    "before t = %g and after t = %g", nc, nc == 1 ? "" : "s",
-		    info.t_first, info.t_last);
+	if (ntest > 1)
+		warnx("%zu tests (where time goes back%s): %zu complete cycles, "
+		    "the partial cycles at the ends of each left out", ntest,
+		    bycol ? " or the --by label changes" : "", ncyc);
+	for (k = 0; k < ntest; k++)
+		free(tests[k].label);
+	free(tests);
 	free(t);
 	free(x);
 	free(f);
