@@ -523,7 +523,9 @@ rheo_rows(struct erk *e)
 		erk_num_or_empty(e, PO_SEB, p.se_beta);
 		erk_num_or_empty(e, PO_R2, p.r2);
 		erk_count(e, PO_N, (long)p.n);
-		erk_str(e, PO_STATUS, r == IDENT_OK ? "ok" : ident_strerror(r));
+		erk_str(e, PO_STATUS, r == IDENT_OK ?
+		    power_status_name(power_law_judge(&p)) :
+		    ident_strerror(r));
 		erk_row(e);
 	}
 	free(E);

@@ -781,6 +781,28 @@ power_law_fit(const double *E, const double *tau, size_t n,
 	return IDENT_OK;
 }
 
+int
+power_law_judge(const struct power_fit *f)
+{
+	if (f->n < 3 || !(f->se_beta >= 0))
+		return POWER_TOO_FEW;
+	if (!(fabs(f->beta) > 2 * f->se_beta))
+		return POWER_NO_TREND;
+	if (!(f->r2 >= POWER_R2_MIN))
+		return POWER_POOR_FIT;
+	return POWER_OK;
+}
+
+const char *
+power_status_name(int s)
+{
+	static const char *const names[] = {
+		"ok", "too-few-fields", "no-trend", "poor-fit"
+	};
+
+	return s >= 0 && s <= POWER_POOR_FIT ? names[s] : "?";
+}
+
 /* ---- device ---- */
 
 void

@@ -153,6 +153,28 @@ struct power_fit {
 int	power_law_fit(const double *E, const double *tau_y, size_t n,
 	    struct power_fit *);
 
+/*
+ * Whether a power law that power_law_fit() returned IDENT_OK for says
+ * anything, in this order:
+ *   POWER_TOO_FEW   fewer than 3 fields above zero: 2 points fix alpha and
+ *                   beta exactly and leave nothing to check them by (no
+ *                   standard errors)
+ *   POWER_NO_TREND  |beta| <= 2 se_beta: tau_y does not measurably change
+ *                   with E, so the exponent (and with it alpha) is not
+ *                   identified
+ *   POWER_POOR_FIT  r2 < POWER_R2_MIN: the law explains less than half of
+ *                   the spread of tau_y over the fields
+ *   POWER_OK        otherwise
+ */
+#define POWER_R2_MIN	0.5
+
+enum power_status {
+	POWER_OK, POWER_TOO_FEW, POWER_NO_TREND, POWER_POOR_FIT
+};
+
+int	power_law_judge(const struct power_fit *);
+const char	*power_status_name(int);
+
 /* ---- device: f = fy sgn(v) + c v + f_offset (Stanway et al.) ---- */
 
 struct device_fit {

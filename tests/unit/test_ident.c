@@ -35,6 +35,7 @@ static void	test_duct_exactness(void);
 static void	test_duct_cases(void);
 static void	test_duct_table(void);
 static void	test_power_law(void);
+static void	test_power_status(void);
 static void	test_bingham(void);
 static void	test_device(void);
 static int	read_csv(const char *, const char *const *, size_t,
@@ -382,9 +383,63 @@ test_power_law(void)
 	CHECK(power_law_fit(E, tau, 2, &f) == IDENT_OK);
 	CHECK_REL(f.beta, 2, 1e-12);
 	CHECK(isnan(f.se_beta));
+	/* ... which checks nothing: not ok */
+	CHECK(power_law_judge(&f) == POWER_TOO_FEW);
 	CHECK(power_law_fit(E, tau, 1, &f) == IDENT_ETOOFEW);
 	E[1] = 0;
 	CHECK(power_law_fit(E, tau, 2, &f) == IDENT_ETOOFEW);
+	test_power_status();
+}
+
+/*
+ * The status of a power law: the exact law is ok; a yield stress that
+ * does not change with the field (noise about 2 Pa, as sam.33 of the
+ * real curves) has no exponent; a clear trend under scatter larger than
+ * the trend explains little of the spread.
+ */
+static void
+test_power_status(void)
+{
+	double E[40], tau[40];
+	struct power_fit f;
+	int i, k, nflat = 0;
+
+	for (i = 0; i < 8; i++) {
+		E[i] = 0.5 * (i + 1);
+		tau[i] = 73.9 * pow(E[i], 1.27);
+	}
+	CHECK(power_law_fit(E, tau, 8, &f) == IDENT_OK);
+	CHECK(power_law_judge(&f) == POWER_OK);
+	CHECK(strcmp(power_status_name(POWER_OK), "ok") == 0);
+	/* flat: 400 seeds, 4 levels each; beta / se has about Student's t
+	   distribution of 2 degrees of freedom, so it is within 2 of 0 with
+	   probability 2/sqrt(6) = 0.8165: 327 of 400, sd 7.7 */
+	for (k = 0; k < 400; k++) {
+		rng_state = 1000 + (uint64_t)k;
+		for (i = 0; i < 4; i++) {
+			E[i] = 200.0 * (i + 1);
+			tau[i] = 2 + 0.2 * gauss();
+		}
+		if (power_law_fit(E, tau, 4, &f) == IDENT_OK &&
+		    power_law_judge(&f) == POWER_NO_TREND)
+			nflat++;
+	}
+	printf("power law of a flat tau_y(E), 4 levels: no-trend in %d of 400 "
+	    "(expected 327)\n", nflat);
+	CHECK_MSG(nflat >= 300 && nflat <= 354, "%d of 400 flat laws without "
+	    "a trend", nflat);
+	CHECK(strcmp(power_status_name(POWER_NO_TREND), "no-trend") == 0);
+	/* tau = E over E = 1..40 under scatter of sd 20: r2 about 133 /
+	   (133 + 400) = 0.25, yet the slope is many se from 0 */
+	rng_state = 7;
+	for (i = 0; i < 40; i++) {
+		E[i] = i + 1;
+		tau[i] = E[i] + 20 * gauss();
+	}
+	CHECK(power_law_fit(E, tau, 40, &f) == IDENT_OK);
+	CHECK_MSG(f.r2 < POWER_R2_MIN && fabs(f.beta) > 2 * f.se_beta,
+	    "r2 %g, beta %g, se %g", f.r2, f.beta, f.se_beta);
+	CHECK(power_law_judge(&f) == POWER_POOR_FIT);
 }
 
 static void
@@ -545,8 +600,15 @@ test_rheometer_data(void)
 			}
 			printf(" %7.1f", ty[k]);
 		}
-		if (power_law_fit(E, ty, 5, &pf) == IDENT_OK)
-			printf(" %9.3g %6.2f %6.3f", pf.alpha, pf.beta, pf.r2);
+		if (power_law_fit(E, ty, 5, &pf) == IDENT_OK) {
+			printf(" %9.3g %6.2f %6.3f %s", pf.alpha, pf.beta,
+			    pf.r2, power_status_name(power_law_judge(&pf)));
+			/* sam.33's intercepts are noise about zero: no
+			   exponent; every other sample has one */
+			CHECK_MSG((power_law_judge(&pf) == POWER_NO_TREND) ==
+			    (strcmp(lab[i], "sam.33") == 0), "%s: %s", lab[i],
+			    power_status_name(power_law_judge(&pf)));
+		}
 		printf("\n");
 		for (k = 1; k < 5 && (isnan(ty[k]) || ty[k] > ty[k - 1]); k++)
 			;
