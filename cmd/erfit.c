@@ -18,6 +18,7 @@
 #include "cheb.h"
 #include "erk.h"
 #include "num.h"
+#include "progress.h"
 #include "util.h"
 
 #define MAXPAR	(CHEB_MAXVAR + 4)
@@ -102,6 +103,7 @@ static FILE	*output(void);
 static void	finish(FILE *);
 static void	write_model(const struct cheb_sums *);
 static void	write_cv(struct erk *, const struct cheb_sums *);
+static void	sum_progress(double, double);
 
 static const struct erk_spec spec_template = {
 	"erfit",
@@ -477,8 +479,10 @@ main(int argc, char **argv)
 	e.readonly = 1;
 	if (erk_open(&e))
 		read_records(&e, acc);
+	cheb_acc_progress = sum_progress;
 	if (cheb_acc_end(acc, &sums, err, sizeof(err)) != 0)
 		die("%s", err);
+	progress_done();
 	cheb_acc_free(acc);
 	if (sums.m.nclamped > 0)
 		warnx("%.0f record%s clamped to --bounds", sums.m.nclamped,
@@ -647,6 +651,7 @@ write_cv(struct erk *e, const struct cheb_sums *s)
 	cols[n + 1] = "e_cv";
 	cols[n + 2] = method == CHEB_LSQ ? "cond" : NULL;
 	erk_columns(e, cols, (size_t)n + 3);
+	progress_start("cross-validation", "degree tuples", ndeg);
 	for (k = 0; k < ndeg; k++) {
 		if (cheb_cv(s, degs[k], ridge, &ecv, &etr, &cond, err,
 		    sizeof(err)) != 0)
@@ -657,5 +662,19 @@ write_cv(struct erk *e, const struct cheb_sums *s)
 		erk_num(e, (size_t)n + 1, ecv);
 		erk_num(e, (size_t)n + 2, cond);
 		erk_row(e);
+		progress_update(k + 1, -1);
 	}
+	progress_done();
+}
+
+/* the records kept for bounds from the data, summed: a phase of its own */
+static void
+sum_progress(double done, double total)
+{
+	static int started;
+
+	if (!started)
+		progress_start("summing", "records", total);
+	started = 1;
+	progress_update(done, -1);
 }

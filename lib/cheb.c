@@ -1916,6 +1916,8 @@ static void	acc_submit(struct cheb_acc *);
 static void	acc_put(struct cheb_acc *, const double *);
 static void	acc_stop(struct cheb_acc *);
 
+void (*cheb_acc_progress)(double, double);
+
 struct cheb_acc *
 cheb_acc_new(const struct cheb_model *m, int folds, long cvblock,
     int nthreads, char *err, size_t esz)
@@ -2192,8 +2194,11 @@ cheb_acc_end(struct cheb_acc *a, struct cheb_sums *out, char *err,
 			}
 		if (acc_start(a, err, esz))
 			return -1;
-		for (i = 0; i < a->nkept; i++)
+		for (i = 0; i < a->nkept; i++) {
+			if (cheb_acc_progress && (i & 4095) == 0)
+				cheb_acc_progress((double)i, (double)a->nkept);
 			acc_put(a, a->kept + i * (size_t)a->nv);
+		}
 		free(a->kept);
 		a->kept = NULL;
 	}

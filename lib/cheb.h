@@ -191,5 +191,9 @@ void	cheb_acc_clamped(struct cheb_acc *);	/* count a clamped record */
 int	cheb_acc_end(struct cheb_acc *, struct cheb_sums *out, char *err,
 	    size_t);
 void	cheb_acc_free(struct cheb_acc *);
+/* called every few thousand records while cheb_acc_end sums the records
+   it kept, with the count summed and the total (a progress meter); NULL:
+   not called */
+extern void (*cheb_acc_progress)(double done, double total);
 
 #endif

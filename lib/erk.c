@@ -10,16 +10,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "deriv.h"
 #include "erk.h"
 #include "num.h"
+#include "progress.h"
 #include "util.h"
 
 enum {
 	OPT_VERSION = 256, OPT_CSV, OPT_TSV, OPT_OCSV, OPT_OTSV, OPT_NAMES,
-	OPT_MAP, OPT_UNIT, OPT_REPLACE,
+	OPT_MAP, OPT_UNIT, OPT_REPLACE, OPT_PROGRESS, OPT_NO_PROGRESS,
 	OPT_PARAM = 2048	/* + index of the parameter */
 };
 
@@ -37,6 +39,8 @@ static const struct option common_opts[] = {
 	{ "precision", required_argument, NULL, 'p' },
 	{ "keep-going", no_argument, NULL, 'k' },
 	{ "replace", no_argument, NULL, OPT_REPLACE },
+	{ "progress", no_argument, NULL, OPT_PROGRESS },
+	{ "no-progress", no_argument, NULL, OPT_NO_PROGRESS },
 };
 #define NCOMMON (sizeof(common_opts) / sizeof(common_opts[0]))
 
@@ -54,9 +58,14 @@ static const char common_help[] =
 "  -k, --keep-going      write bad records with empty results and a status\n"
 "                        column, count them, exit 1 at the end\n"
 "  --replace             overwrite result columns already in the input\n"
+"  --progress, --no-progress\n"
+"                        progress on stderr always, or never (default:\n"
+"                        when stderr is a terminal, stdout is not, and the\n"
+"                        job runs longer than a second)\n"
 "  -h, --help            show this help;  --version  show the version\n";
 
 static struct erk *current;	/* for the exit paths' flush */
+static double insize;		/* bytes of a regular file on stdin, or 0 */
 static volatile sig_atomic_t stop_signal;	/* a SIGTERM etc. to obey */
 /* option tables: static, so the exit paths inside getopt's loop leak nothing */
 #define MAXOPTS 128
@@ -92,6 +101,8 @@ static void	check_value(const struct erk_param *);
 static int	close_stdout(void);
 static void	check_results(struct erk *);
 static size_t	utf8_len(const unsigned char *, size_t);
+static void	start_progress(void);
+static void	show_progress(const struct erk *);
 
 void
 erk_usage(const char *fmt, ...)
@@ -103,6 +114,7 @@ erk_usage(const char *fmt, ...)
 	if (hook)	/* what was already made goes out first */
 		hook();
 	fflush(stdout);
+	progress_clear();
 	fprintf(stderr, "%s: ", progname);
 	va_start(ap, fmt);
 	vfprintf(stderr, fmt, ap);
@@ -284,6 +296,12 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 			break;
 		case OPT_REPLACE:
 			e->replace = 1;
+			break;
+		case OPT_PROGRESS:
+			progress_mode = PROGRESS_ON;
+			break;
+		case OPT_NO_PROGRESS:
+			progress_mode = PROGRESS_OFF;
 			break;
 		case '?':
 			bad_option(lo, argv[optind - 1]);
@@ -604,7 +622,29 @@ erk_open(struct erk *e)
 	resolve(e);
 	if (e->readonly)
 		e->opened = 1;
+	start_progress();
 	return 1;
+}
+
+/* The record loop's meter: records, and the share of a file read. */
+static void
+start_progress(void)
+{
+	struct stat st;
+
+	insize = fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode) &&
+	    st.st_size > 0 ? (double)st.st_size : 0;
+	progress_start("reading", "records", 0);
+}
+
+static void
+show_progress(const struct erk *e)
+{
+	off_t pos;
+
+	pos = insize > 0 ? lseek(STDIN_FILENO, 0, SEEK_CUR) : -1;
+	progress_update((double)e->nrec, pos >= 0 ? (double)pos / insize :
+	    -1);
 }
 
 void
@@ -926,6 +966,8 @@ erk_next(struct erk *e)
 		e->rowsout = 0;
 		e->cur++;
 		if (!fill_window(e)) {
+			progress_count((double)e->nrec, insize > 0 ? 1 : -1);
+			progress_done();
 			/* comments and blank lines after the last record */
 			rec_put(&e->out, e->pend, e->pendlen);
 			e->pendlen = 0;
@@ -941,6 +983,8 @@ erk_next(struct erk *e)
 			sl->prelen = 0;
 		}
 		e->nrec++;
+		if ((e->nrec & 1023) == 0)
+			show_progress(e);
 		e->failed = 0;
 		for (i = 0; i < e->nout; i++)
 			e->cells[i].kind = CELL_EMPTY;
