@@ -75,8 +75,8 @@ static const struct option dopts[] = {
 
 static const struct erk_spec dspec = {
 	"erident",
-	"usage: erident duct [--window M] [--step S] [--method exact|gavin] "
-	"[options]\n       < records",
+	"usage: erident duct [--window M] [--step S]\n"
+	"       [--method exact|drift|gavin] [options] < records",
 	"The yield stress tau_y and plastic viscosity eta of the fluid in a "
 	"slit\n(gap h, width b, one wall sliding at U) from records of U, Q "
 	"and the\npressure gradient dpdx, M records at a time: one row per "
@@ -86,12 +86,18 @@ static const struct erk_spec dspec = {
 	"  --step S              records from one window to the next "
 	"(default M:\n"
 	"                        blocks; 1: sliding)\n"
-	"  --method exact|gavin  exact (default): p' against the exact "
+	"  --method exact|drift|gavin\n"
+	"                        exact (default): p' against the exact "
 	"solution, by\n"
-	"                        Gauss-Newton from a linear start; gavin: "
-	"the\n"
-	"                        dissertation's residual (B.36) by "
-	"Nelder-Mead\n",
+	"                        Gauss-Newton from a linear start, records "
+	"it cannot\n"
+	"                        describe left out; drift: the same with "
+	"tau_y\n"
+	"                        changing linearly across the window "
+	"(tau_y at its\n"
+	"                        middle); gavin: the dissertation's "
+	"residual (B.36)\n"
+	"                        by Nelder-Mead\n",
 	dpar, ND, dopts, NULL, opt_duct
 };
 
@@ -233,8 +239,11 @@ opt_duct(int c, const char *arg)
 			method = DUCT_EXACT;
 		else if (strcmp(arg, "gavin") == 0)
 			method = DUCT_GAVIN;
+		else if (strcmp(arg, "drift") == 0)
+			method = DUCT_DRIFT;
 		else
-			erk_usage("--method: exact or gavin, not '%s'", arg);
+			erk_usage("--method: exact, drift or gavin, not '%s'",
+			    arg);
 		return 0;
 	}
 	return -1;

@@ -4,6 +4,7 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ident.h"
@@ -15,6 +16,8 @@
 struct sys2 {
 	double G[3];	/* J^T J: G00, G01, G11 */
 	double g[2];	/* J^T r */
+	double H[3];	/* sum over the records of (J_i r_i)(J_i r_i)^T,
+			   for the sandwich covariance */
 };
 
 /* a duct window under fit */
@@ -24,6 +27,8 @@ struct duct_ctx {
 	int method;		/* DUCT_*: which records it can use */
 	double gscale;		/* shear-rate scale of the window, 1/s */
 	long neval;
+	unsigned char *out;	/* records left out as outliers, or NULL */
+	double th1;		/* tau_y of the exact fit, even if hidden */
 };
 
 static int	solve2(const struct sys2 *, double *, double *, double *);
@@ -44,6 +49,7 @@ static void	gavin_jac(struct duct_ctx *, const double *, struct sys2 *,
 		    double *, double *);
 static int	duct_exact(struct duct_ctx *, struct duct_fit *);
 static int	duct_gavin(struct duct_ctx *, struct duct_fit *);
+static int	duct_drift(struct duct_ctx *, struct duct_fit *);
 static void	duct_judge(const struct sys2 *, double, double, double,
 		    size_t, struct duct_fit *);
 static int	power_point(double, double);
@@ -213,7 +219,7 @@ used(const struct duct_ctx *c, size_t i)
 	static const double th[2] = { 1, 0 };
 	double e, pn, P;
 
-	if (!flowing(&c->r[i]))
+	if (!flowing(&c->r[i]) || (c->out && c->out[i]))
 		return 0;
 	return c->method != DUCT_GAVIN ||
 	    gavin_resid(&c->r[i], th, &e, &pn, &P) == 0;
@@ -293,6 +299,9 @@ exact_jac(struct duct_ctx *c, const double *th, struct sys2 *s,
 		s->G[2] += jt * jt;
 		s->g[0] += je * e;
 		s->g[1] += jt * e;
+		s->H[0] += je * e * je * e;
+		s->H[1] += je * e * jt * e;
+		s->H[2] += jt * e * jt * e;
 		if (fabs(th[1] * jt) > *taueff)
 			*taueff = fabs(th[1] * jt);
 		if (fabs(p) > *pmax)
@@ -405,16 +414,27 @@ static void
 duct_judge(const struct sys2 *s, double ssr, double taueff, double pmax,
     size_t n, struct duct_fit *fit)
 {
-	double x[2], inv[3], sin2, s2;
+	double x[2], inv[3], sin2, s2, f, ve, vt;
+	const double *H = s->H;
 
 	if (solve2(s, x, inv, &sin2) != 0 || sin2 < 1e-12) {
 		fit->status = DUCT_ONE_RATE;
 		return;
 	}
 	if (n > 2) {
+		/* the larger of the classical s^2 (J^T J)^-1 and the
+		   sandwich (J^T J)^-1 (sum J_i r_i^2 J_i^T) (J^T J)^-1 n/(n-2),
+		   which holds where the errors are not alike from record to
+		   record: noise in Q and U weighs by dp'/dQ, dp'/dU, largest
+		   near a reversal */
 		s2 = ssr / (double)(n - 2);
-		fit->se_eta = sqrt(s2 * inv[0]);
-		fit->se_tau_y = sqrt(s2 * inv[2]);
+		f = (double)n / (double)(n - 2);
+		ve = f * (inv[0] * (inv[0] * H[0] + inv[1] * H[1]) +
+		    inv[1] * (inv[0] * H[1] + inv[1] * H[2]));
+		vt = f * (inv[1] * (inv[1] * H[0] + inv[2] * H[1]) +
+		    inv[2] * (inv[1] * H[1] + inv[2] * H[2]));
+		fit->se_eta = sqrt(s2 * inv[0] > ve ? s2 * inv[0] : ve);
+		fit->se_tau_y = sqrt(s2 * inv[2] > vt ? s2 * inv[2] : vt);
 	}
 	if (!(fit->tau_y > 2 * fit->se_tau_y) || taueff <= 1e-9 * pmax) {
 		fit->status = DUCT_YIELD_HIDDEN;
@@ -424,16 +444,16 @@ duct_judge(const struct sys2 *s, double ssr, double taueff, double pmax,
 	fit->status = DUCT_OK;
 }
 
+/* least squares of p' from the linear start: th and *ssr, or -1 */
 static int
-duct_exact(struct duct_ctx *c, struct duct_fit *fit)
+exact_solve(struct duct_ctx *c, double *th, double *ssr)
 {
-	struct sys2 s;
 	struct simplex_opt o;
-	double th[2], ssr, te, pm, lo[2] = { 0, 0 }, step[2];
+	double lo[2] = { 0, 0 }, step[2];
 
 	if (linear_start(c, th) != 0)
-		return DUCT_NO_FIT;
-	if (exact_refine(c, th, &ssr) != 0) {
+		return -1;
+	if (exact_refine(c, th, ssr) != 0) {
 		simplex_defaults(&o);
 		lo[0] = 1e-12 * th[0];
 		step[0] = 0.1 * th[0];
@@ -441,15 +461,298 @@ duct_exact(struct duct_ctx *c, struct duct_fit *fit)
 		o.lo = lo;
 		o.step = step;
 		if (simplex_min(exact_obj, c, 2, th, &o, NULL) != SIMPLEX_OK)
-			return DUCT_NO_FIT;
-		ssr = exact_ssr(c, th);
+			return -1;
+		*ssr = exact_ssr(c, th);
 	}
+	return 0;
+}
+
+static int
+cmp_abs(const void *a, const void *b)
+{
+	double x = fabs(*(const double *)a), y = fabs(*(const double *)b);
+
+	return x < y ? -1 : x > y;
+}
+
+/*
+ * Records the estimate th cannot describe: a residual beyond
+ * DUCT_OUTLIER robust standard deviations (1.4826 times the median
+ * |residual| of the flowing records).  Near a flow reversal the flow
+ * rate is within its noise of the plug's, so the measured p' may be on
+ * either branch of the yield stress (p' jumps by about 4 tau_y/h there):
+ * such a record is off by hundreds of standard deviations, and left in
+ * it drags tau_y down by a third.  Marks them in c->out (all flowing
+ * records are judged again each time) and returns whether the marks
+ * changed; leaves at least three records in.
+ */
+#define DUCT_OUTLIER	5
+
+static int
+mark_outliers(struct duct_ctx *c, const double *th, double *res)
+{
+	double p, s;
+	size_t i, n = 0, nin;
+	int changed = 0;
+	unsigned char o;
+
+	for (i = 0; i < c->m; i++) {
+		if (!flowing(&c->r[i]) ||
+		    model_dpdx(&c->r[i], th[0], th[1], &p) != 0)
+			continue;
+		res[n++] = c->r[i].dpdx - p;
+	}
+	if (n < 4)
+		return 0;
+	qsort(res, n, sizeof(*res), cmp_abs);
+	s = 1.4826 * (n % 2 ? fabs(res[n / 2]) : (fabs(res[n / 2 - 1]) +
+	    fabs(res[n / 2])) / 2);
+	for (i = 0, nin = 0; i < n; i++)
+		nin += fabs(res[i]) <= DUCT_OUTLIER * s;
+	if (!(s > 0) || nin < 3)
+		return 0;
+	for (i = 0; i < c->m; i++) {
+		o = 0;
+		if (flowing(&c->r[i]) && model_dpdx(&c->r[i], th[0], th[1],
+		    &p) == 0)
+			o = fabs(c->r[i].dpdx - p) > DUCT_OUTLIER * s;
+		changed |= o != c->out[i];
+		c->out[i] = o;
+	}
+	return changed;
+}
+
+static int
+duct_exact(struct duct_ctx *c, struct duct_fit *fit)
+{
+	struct sys2 s;
+	double th[2], ssr, te, pm, *res;
+	size_t i;
+	int pass;
+
+	if (exact_solve(c, th, &ssr) != 0)
+		return DUCT_NO_FIT;
+	c->out = calloc(c->m, 1);
+	res = malloc(c->m * sizeof(*res));
+	for (pass = 0; c->out && res && pass < 5; pass++) {
+		if (!mark_outliers(c, th, res))
+			break;
+		if (exact_solve(c, th, &ssr) != 0) {
+			free(res);
+			return DUCT_NO_FIT;
+		}
+	}
+	free(res);
+	for (i = 0, fit->nused = 0; i < c->m; i++)
+		fit->nused += used(c, i);
 	fit->eta = th[0];
-	fit->tau_y = th[1];
+	fit->tau_y = c->th1 = th[1];
 	fit->rms = sqrt(ssr / (double)fit->nused);
 	exact_jac(c, th, &s, &te, &pm);
 	duct_judge(&s, ssr, te, pm, fit->nused, fit);
 	return fit->status;
+}
+
+/* ---- the exact solution with tau_y drifting across the window ---- */
+
+/* record i's place in the window, -1/2 to 1/2: tau_y there is th[1] +
+   th[2] drift_at(c, i) */
+static double
+drift_at(const struct duct_ctx *c, size_t i)
+{
+	return c->m > 1 ? ((double)i - (double)(c->m - 1) / 2) /
+	    (double)(c->m - 1) : 0;
+}
+
+/* squared p' residuals at th = (eta, tau_y mid-window, drift); INFINITY
+   where eta <= 0 or tau_y < 0 at a record used */
+static double
+drift_ssr(struct duct_ctx *c, const double *th)
+{
+	double s = 0, p, e, t;
+	size_t i;
+
+	c->neval++;
+	if (!(th[0] > 0))
+		return INFINITY;
+	for (i = 0; i < c->m; i++) {
+		if (!used(c, i))
+			continue;
+		t = th[1] + th[2] * drift_at(c, i);
+		if (!(t >= 0) || model_dpdx(&c->r[i], th[0], t, &p) != 0)
+			return INFINITY;
+		e = c->r[i].dpdx - p;
+		s += e * e;
+	}
+	return s;
+}
+
+/* normal equations G (3 x 3), g, and the sandwich's meat H at th */
+static void
+drift_jac(struct duct_ctx *c, const double *th, double *G, double *g,
+    double *H)
+{
+	double p, pp, pm, d, t, jt, J[3], e;
+	size_t i, a, b;
+
+	memset(G, 0, 9 * sizeof(*G));
+	memset(H, 0, 9 * sizeof(*H));
+	memset(g, 0, 3 * sizeof(*g));
+	d = 1e-6 * (fabs(th[1]) + fabs(th[2]) + th[0] * c->gscale);
+	c->neval += 3;
+	for (i = 0; i < c->m; i++) {
+		const struct duct_rec *r = &c->r[i];
+
+		t = th[1] + th[2] * drift_at(c, i);
+		if (!used(c, i) || t < 0 || model_dpdx(r, th[0], t, &p) != 0 ||
+		    model_dpdx(r, th[0], t + d, &pp) != 0)
+			continue;
+		if (t >= d && model_dpdx(r, th[0], t - d, &pm) == 0)
+			jt = (pp - pm) / (2 * d);
+		else
+			jt = (pp - p) / d;
+		J[0] = (p - t * jt) / th[0];	/* Euler, as exact_jac */
+		J[1] = jt;
+		J[2] = jt * drift_at(c, i);
+		e = r->dpdx - p;
+		for (a = 0; a < 3; a++) {
+			g[a] += J[a] * e;
+			for (b = 0; b < 3; b++) {
+				G[a * 3 + b] += J[a] * J[b];
+				H[a * 3 + b] += J[a] * e * J[b] * e;
+			}
+		}
+	}
+}
+
+/*
+ * The inverse of the symmetric 3 x 3 G, equilibrated and checked: -1
+ * when its reciprocal condition is below 1e-12 (the three columns of J
+ * are not independent).
+ */
+static int
+inv3(const double *G, double *inv)
+{
+	double a[9], d[3], x[3], work[9], anorm;
+	size_t i, j;
+
+	for (i = 0; i < 3; i++) {
+		if (!(G[i * 3 + i] > 0) || !isfinite(G[i * 3 + i]))
+			return -1;
+		d[i] = 1 / sqrt(G[i * 3 + i]);
+	}
+	for (i = 0; i < 9; i++)
+		a[i] = G[i] * d[i / 3] * d[i % 3];
+	anorm = linalg_sym_norm1(a, 3);
+	if (linalg_chol(a, 3) != 0 ||
+	    !(linalg_chol_rcond(a, 3, anorm, work) >= 1e-12))
+		return -1;
+	for (j = 0; j < 3; j++) {
+		x[0] = x[1] = x[2] = 0;
+		x[j] = 1;
+		linalg_chol_solve(a, 3, x);
+		for (i = 0; i < 3; i++)
+			inv[i * 3 + j] = x[i] * d[i] * d[j];
+	}
+	return 0;
+}
+
+/*
+ * DUCT_DRIFT: the exact method's fit (outliers left out as there), then
+ * Gauss-Newton on (eta, tau_y, drift), tau_y linear in the record's
+ * place and reported at the middle of the window.  Where tau_y changes
+ * within the window (a field ramped), the constant fit mistakes the
+ * change for viscosity, and its standard errors do not cover that.
+ */
+static int
+duct_drift(struct duct_ctx *c, struct duct_fit *fit)
+{
+	double th[3], tn[3], G[9], H[9], g[3], inv[9], dx[3], f, fn, t;
+	double s2, v[2], fr, pm, te;
+	size_t i, a, b;
+	int it, k, r;
+
+	c->method = DUCT_EXACT;
+	r = duct_exact(c, fit);
+	c->method = DUCT_DRIFT;
+	if (r == DUCT_NO_FIT || r == DUCT_ONE_RATE)
+		return r;
+	if (fit->nused < 4)
+		return DUCT_NO_FIT;
+	th[0] = fit->eta;
+	th[1] = isnan(fit->tau_y) ? 0 : fit->tau_y;
+	th[2] = 0;
+	/* from the constant fit, the estimate before yield-hidden */
+	if (isnan(fit->tau_y) && c->th1 >= 0)
+		th[1] = c->th1;
+	f = drift_ssr(c, th);
+	for (it = 0; it < 60 && isfinite(f) && f > 0; it++) {
+		drift_jac(c, th, G, g, H);
+		if (inv3(G, inv) != 0)
+			break;
+		for (a = 0; a < 3; a++)
+			for (b = 0, dx[a] = 0; b < 3; b++)
+				dx[a] += inv[a * 3 + b] * g[b];
+		for (k = 0, t = 1; k < 40; k++, t /= 2) {
+			for (a = 0; a < 3; a++)
+				tn[a] = th[a] + t * dx[a];
+			if ((fn = drift_ssr(c, tn)) <= f)
+				break;
+		}
+		if (k == 40)
+			break;
+		memcpy(th, tn, sizeof(th));
+		if (fabs(t * dx[0]) <= 1e-12 * th[0] && fabs(t * dx[1]) +
+		    fabs(t * dx[2]) <= 1e-12 * (fabs(th[1]) + th[0] *
+		    c->gscale)) {
+			f = fn;
+			break;
+		}
+		f = fn;
+	}
+	if (!isfinite(f))
+		return DUCT_NO_FIT;
+	drift_jac(c, th, G, g, H);
+	fit->eta = th[0];
+	fit->tau_y = th[1];
+	fit->se_eta = fit->se_tau_y = NAN;
+	fit->rms = sqrt(f / (double)fit->nused);
+	if (inv3(G, inv) != 0)
+		return DUCT_ONE_RATE;	/* drift and viscosity not apart */
+	/* standard errors as duct_judge's: the larger of s^2 (J^T J)^-1
+	   and the sandwich */
+	s2 = f / (double)(fit->nused - 3);
+	fr = (double)fit->nused / (double)(fit->nused - 3);
+	for (k = 0; k < 2; k++) {
+		for (a = 0, v[k] = 0; a < 3; a++)
+			for (b = 0; b < 3; b++)
+				v[k] += inv[k * 3 + a] * H[a * 3 + b] *
+				    inv[b * 3 + k];
+		v[k] *= fr;
+		if (s2 * inv[k * 3 + k] > v[k])
+			v[k] = s2 * inv[k * 3 + k];
+	}
+	fit->se_eta = sqrt(v[0]);
+	fit->se_tau_y = sqrt(v[1]);
+	/* resolution: as the constant fit's */
+	pm = te = 0;
+	for (i = 0; i < c->m; i++) {
+		double p, pp, d = 1e-6 * (th[1] + th[0] * c->gscale);
+
+		if (!used(c, i) || th[1] < 0 || model_dpdx(&c->r[i], th[0],
+		    th[1], &p) != 0 || model_dpdx(&c->r[i], th[0], th[1] + d,
+		    &pp) != 0)
+			continue;
+		if (fabs(th[1] * (pp - p) / d) > te)
+			te = fabs(th[1] * (pp - p) / d);
+		if (fabs(p) > pm)
+			pm = fabs(p);
+	}
+	if (!(fit->tau_y > 2 * fit->se_tau_y) || te <= 1e-9 * pm) {
+		fit->tau_y = fit->se_tau_y = NAN;
+		return DUCT_YIELD_HIDDEN;
+	}
+	return DUCT_OK;
 }
 
 /*
@@ -529,6 +832,9 @@ gavin_jac(struct duct_ctx *c, const double *th, struct sys2 *s,
 		s->G[2] += j[1] * j[1];
 		s->g[0] += j[0] * e;
 		s->g[1] += j[1] * e;
+		s->H[0] += j[0] * e * j[0] * e;
+		s->H[1] += j[0] * e * j[1] * e;
+		s->H[2] += j[1] * e * j[1] * e;
 		if (fabs(th[1] * j[1]) > *taueff)
 			*taueff = fabs(th[1] * j[1]);
 		if (fabs(P) > *pmax)
@@ -583,7 +889,9 @@ duct_fit(const struct duct_rec *r, size_t m, int method,
 	memset(&c, 0, sizeof(c));
 	c.r = r;
 	c.m = m;
-	c.method = method == DUCT_GAVIN ? DUCT_GAVIN : DUCT_EXACT;
+	c.method = method == DUCT_GAVIN || method == DUCT_DRIFT ? method :
+	    DUCT_EXACT;
+	c.th1 = -1;
 	for (i = 0; i < m; i++) {
 		if (!flowing(&r[i]))
 			continue;
@@ -601,8 +909,11 @@ duct_fit(const struct duct_rec *r, size_t m, int method,
 		fit->status = fit->nused == nflow ? DUCT_ONE_RATE : DUCT_NO_FIT;
 	else if (c.method == DUCT_GAVIN)
 		fit->status = duct_gavin(&c, fit);
+	else if (c.method == DUCT_DRIFT)
+		fit->status = duct_drift(&c, fit);
 	else
 		fit->status = duct_exact(&c, fit);
+	free(c.out);
 	fit->neval = c.neval;
 	if (fit->status == DUCT_NO_FIT || fit->status == DUCT_ONE_RATE ||
 	    fit->status == DUCT_NO_FLOW) {

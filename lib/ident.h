@@ -64,7 +64,8 @@ struct duct_rec {
 
 enum duct_method {
 	DUCT_EXACT,	/* pressure residual against the exact solution */
-	DUCT_GAVIN	/* the dissertation's residual (B.36) by simplex */
+	DUCT_GAVIN,	/* the dissertation's residual (B.36) by simplex */
+	DUCT_DRIFT	/* as DUCT_EXACT, tau_y linear across the window */
 };
 
 enum duct_status {

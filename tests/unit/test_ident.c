@@ -34,6 +34,10 @@ static void	test_lsq(void);
 static void	test_duct_exactness(void);
 static void	test_duct_cases(void);
 static void	test_duct_table(void);
+static void	cover_row(const char *, int, int, double *, double *,
+		    double *, int *);
+static void	test_duct_coverage(void);
+static void	test_duct_data(void);
 static void	test_power_law(void);
 static void	test_power_status(void);
 static void	test_bingham(void);
@@ -345,6 +349,149 @@ test_duct_table(void)
 	CHECK(n >= 40 && e[2] < 0.05 && cov[1] >= 0.7);
 	b3_row("gavin", DUCT_GAVIN, 0.01, 1, &n, e, cov);
 	CHECK(n >= 30);
+}
+
+/*
+ * Are the standard errors honest?  Seeded noisy records of the B.3
+ * experiment (1% noise on U, Q and p'), 10 seeds of 50 windows: the
+ * share of the windows called ok whose truth is within 2 standard errors
+ * of the estimate.  The estimate minus the truth over its standard error
+ * has about Student's t distribution of n - p degrees of freedom, within
+ * 2 of 0 with probability 0.939 for 18 (exact: 20 records, 2 unknowns)
+ * and 0.938 for 17 (drift: 3 unknowns); 500 windows give a standard
+ * deviation of 1.1% about that.  The exact method's truth is tau_y held
+ * constant in each window (the staircase), the drift method's the ramp
+ * at the middle of the window.  Then the windows that hold a flow
+ * reversal (U = 0 at i = 50, 100, ...), where the noise in Q and U puts
+ * a record on the wrong branch of the yield stress: before such records
+ * were left out, the exact method put tau_y 35% low there, "ok".
+ */
+static void
+cover_row(const char *label, int method, int stair, double *ct, double *ce,
+    double *medrev, int *nok)
+{
+	static struct duct_rec r[NB3];
+	static double tau[NB3];
+	double t, rev[NWIN * 10];
+	struct duct_fit f;
+	int sd, w, k, n = 0, nt = 0, ne = 0, nrev = 0, hasrev;
+
+	for (sd = 0; sd < 10; sd++) {
+		b3_records(r, tau, stair, 0.01, 7919 * (uint64_t)sd + 11);
+		for (w = 0; w < NWIN; w++) {
+			duct_fit(r + WIN * w, WIN, method, &f);
+			if (f.status != DUCT_OK)
+				continue;
+			for (k = 0, t = 0, hasrev = 0; k < WIN; k++) {
+				t += tau[WIN * w + k];
+				hasrev |= (WIN * w + k + 1) % 50 == 0;
+			}
+			t /= WIN;
+			n++;
+			nt += fabs(f.tau_y - t) <= 2 * f.se_tau_y;
+			ne += fabs(f.eta - 0.5) <= 2 * f.se_eta;
+			if (hasrev)
+				rev[nrev++] = fabs(f.tau_y / t - 1);
+		}
+	}
+	qsort(rev, (size_t)nrev, sizeof(double), cmp_double);
+	*nok = n;
+	*ct = n ? (double)nt / n : 0;
+	*ce = n ? (double)ne / n : 0;
+	*medrev = nrev ? rev[nrev / 2] : NAN;
+	printf("%-6s %-6s %4d ok   in 2 se: tau_y %5.1f%%, eta %5.1f%%   "
+	    "reversal windows: median |dtau| %.3f\n", label,
+	    stair ? "stair" : "ramp", n, 100 * *ct, 100 * *ce, *medrev);
+}
+
+static void
+test_duct_coverage(void)
+{
+	double ct, ce, mr;
+	int n;
+
+	printf("B.3, 1%% noise, 10 seeds x %d windows of %d: truth within 2 "
+	    "standard errors (expected 94%%)\n", NWIN, WIN);
+	cover_row("exact", DUCT_EXACT, 1, &ct, &ce, &mr, &n);
+	CHECK_MSG(n >= 450 && ct >= 0.91 && ct <= 0.97 && ce >= 0.91 &&
+	    ce <= 0.97, "%d ok, coverage %g %g", n, ct, ce);
+	CHECK_MSG(mr < 0.05, "reversal windows: median error %g", mr);
+	cover_row("drift", DUCT_DRIFT, 0, &ct, &ce, &mr, &n);
+	CHECK_MSG(n >= 400 && ct >= 0.90 && ct <= 0.97 && ce >= 0.90 &&
+	    ce <= 0.97, "%d ok, coverage %g %g", n, ct, ce);
+	CHECK_MSG(mr < 0.1, "reversal windows: median error %g", mr);
+	/* tau_y ramped within the window is not the exact method's model:
+	   it takes the change for viscosity, by more than its standard
+	   errors say (erident(1) sends such records to drift) */
+	cover_row("exact", DUCT_EXACT, 0, &ct, &ce, &mr, &n);
+	CHECK_MSG(ct < 0.85, "exact on the ramp: coverage %g", ct);
+}
+
+/*
+ * The project's data/duct-ramp-noisy.csv (scripts/make-data.sh; the tau_y
+ * column is the truth), windows of 20: the window 41-60, across the
+ * reversal at i = 50, was 575 Pa "ok" against 950 (se 170); 16 of the 48
+ * ok windows were more than 20% off.  With the drift method the truth is
+ * within 2 se in about 94% of the ok windows.
+ */
+static void
+test_duct_data(void)
+{
+	static struct duct_rec r[NB3];
+	static double tau[NB3];
+	const char *path = "data/duct-ramp-noisy.csv";
+	char line[512];
+	FILE *fp = fopen(path, "r");
+	struct duct_fit f;
+	double t, x[5];
+	int n = 0, w, k, m, nok, nbig, ncov;
+	char *p, *end;
+
+	if (!CHECK_MSG(fp != NULL, "cannot read %s (run from the top "
+	    "directory)", path))
+		return;
+	while (fgets(line, sizeof(line), fp) && n < NB3) {
+		if (line[0] == '#' || line[0] == 'i')
+			continue;
+		for (k = 0, p = line; k < 5; k++, p = end + 1) {
+			x[k] = strtod(p, &end);
+			if (end == p)
+				break;
+		}
+		if (!CHECK(k == 5))
+			break;
+		r[n] = (struct duct_rec){ x[1], x[2], x[4], 1e-3, 0.1 };
+		tau[n++] = x[3];
+	}
+	fclose(fp);
+	CHECK(n == NB3);
+	for (m = 0; m < 2; m++) {
+		nok = nbig = ncov = 0;
+		for (w = 0; w < n / WIN; w++) {
+			duct_fit(r + WIN * w, WIN, m ? DUCT_DRIFT : DUCT_EXACT,
+			    &f);
+			if (f.status != DUCT_OK)
+				continue;
+			for (k = 0, t = 0; k < WIN; k++)
+				t += tau[WIN * w + k];
+			t /= WIN;
+			nok++;
+			nbig += fabs(f.tau_y / t - 1) > 0.2;
+			ncov += fabs(f.tau_y - t) <= 2 * f.se_tau_y;
+			if (w == 2 && m == 0)
+				CHECK_MSG(fabs(f.tau_y / t - 1) < 0.05,
+				    "window 41-60: %g against %g", f.tau_y, t);
+		}
+		printf("%s: %s, %d windows ok, %d more than 20%% off, %d "
+		    "within 2 se\n", path, m ? "drift" : "exact", nok, nbig,
+		    ncov);
+		if (m == 0)
+			CHECK_MSG(nok >= 45 && nbig <= 6, "exact: %d ok, %d off",
+			    nok, nbig);
+		else
+			CHECK_MSG(nok >= 40 && ncov >= 0.9 * nok, "drift: %d "
+			    "ok, %d covered", nok, ncov);
+	}
 }
 
 static void
@@ -688,6 +835,8 @@ main(int argc, char **argv)
 	test_duct_exactness();
 	test_duct_cases();
 	test_duct_table();
+	test_duct_coverage();
+	test_duct_data();
 	test_power_law();
 	test_bingham();
 	test_device();
