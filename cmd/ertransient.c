@@ -313,12 +313,16 @@ main(int argc, char **argv)
 		    "U0, Q (with b) or dpdx");
 	if (erk_have(&par[P_E]) && !erk_have(&par[P_TAU_Y]) &&
 	    (!erk_have(&par[P_ALPHA]) || !erk_have(&par[P_BETA])))
-		die("E needs alpha and beta (tau_y = alpha E^beta)");
+		erk_missing(&e, "alpha,beta", "missing column alpha or beta "
+		    "(or option --alpha, --beta): E needs them for tau_y = "
+		    "alpha E^beta");
 	if (bingham && !erk_have(&par[P_TAU_Y]) && !erk_have(&par[P_E]))
-		die("--bingham needs the yield stress: tau_y, or E with alpha "
-		    "and beta");
+		erk_missing(&e, "tau_y,E", "missing column tau_y (or option "
+		    "--tau_y), or E with alpha and beta: --bingham needs the "
+		    "yield stress");
 	if (erk_have(&par[P_Q]) && !erk_have(&par[P_B]) && !solve)
-		die("Q needs the width b (or give U0 or dpdx)");
+		erk_missing(&e, "b", "missing column b (or option --b): Q "
+		    "needs the width (or give U0 or dpdx)");
 	if (nptimes)
 		erk_columns(&e, profnames, 4);
 	else if (history)
