@@ -300,8 +300,6 @@ main(int argc, char **argv)
 	if (e.argi < argc)
 		erk_usage("unexpected argument '%s'", argv[e.argi]);
 	use_params();
-	if (nptimes || history)
-		e.nopass = 1;
 	if (!erk_open(&e))
 		return erk_close(&e);
 	nflow = (size_t)erk_have(&par[P_U0]) + (size_t)erk_have(&par[P_Q]) +
@@ -310,16 +308,21 @@ main(int argc, char **argv)
 		erk_usage("give the flow once: U0, Q or dpdx (%s)", solve ?
 		    "Q or dpdx with --solve" : "columns or options");
 	if (nflow == 0 && (solve || bingham || nptimes || history))
-		die("missing the flow: a column or option %s", solve ?
-		    "Q or dpdx" : "U0, Q (with b) or dpdx");
+		erk_missing(&e, solve ? "Q,dpdx" : "U0,Q,dpdx", "missing the "
+		    "flow: a column or option %s", solve ? "Q or dpdx" :
+		    "U0, Q (with b) or dpdx");
 	if (erk_have(&par[P_E]) && !erk_have(&par[P_TAU_Y]) &&
 	    (!erk_have(&par[P_ALPHA]) || !erk_have(&par[P_BETA])))
-		die("E needs alpha and beta (tau_y = alpha E^beta)");
+		erk_missing(&e, "alpha,beta", "missing column alpha or beta "
+		    "(or option --alpha, --beta): E needs them for tau_y = "
+		    "alpha E^beta");
 	if (bingham && !erk_have(&par[P_TAU_Y]) && !erk_have(&par[P_E]))
-		die("--bingham needs the yield stress: tau_y, or E with alpha "
-		    "and beta");
+		erk_missing(&e, "tau_y,E", "missing column tau_y (or option "
+		    "--tau_y), or E with alpha and beta: --bingham needs the "
+		    "yield stress");
 	if (erk_have(&par[P_Q]) && !erk_have(&par[P_B]) && !solve)
-		die("Q needs the width b (or give U0 or dpdx)");
+		erk_missing(&e, "b", "missing column b (or option --b): Q "
+		    "needs the width (or give U0 or dpdx)");
 	if (nptimes)
 		erk_columns(&e, profnames, 4);
 	else if (history)
@@ -452,7 +455,8 @@ put_times(struct erk *e, struct tr_series *ser, double th)
 	}
 }
 
-/* one gnuplot block per time: y across the gap, u */
+/* one gnuplot block per time: y across the gap, u; each row after the
+   record's own fields, so the blocks of several records tell apart */
 static void
 put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
     double U0)
@@ -483,7 +487,7 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 			erk_num(e, 1, tau);
 			erk_num(e, 2, y);
 			erk_num(e, 3, U0 * u);
-			erk_row(e);
+			erk_record_row(e);
 		}
 	}
 	if (verbose)
@@ -491,7 +495,7 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 		    "<= %g U0)", erk_line(e), Kmax, accuracy);
 }
 
-/* the centre velocity on a log grid of time */
+/* the centre velocity on a log grid of time, after the record's fields */
 static void
 put_history(struct erk *e, struct tr_series *ser, double th, double U0)
 {
@@ -520,7 +524,7 @@ put_history(struct erk *e, struct tr_series *ser, double th, double U0)
 		erk_num(e, 1, tau);
 		erk_num(e, 2, U0 * u);
 		erk_num(e, 3, u / 1.5);
-		erk_row(e);
+		erk_record_row(e);
 	}
 	if (verbose)
 		warnx("line %ld: history with up to %ld series terms (error "

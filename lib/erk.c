@@ -3,22 +3,25 @@
  * record loop, errors.  See erk.h for the shape of a program.
  */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "deriv.h"
 #include "erk.h"
 #include "num.h"
+#include "progress.h"
 #include "util.h"
 
 enum {
 	OPT_VERSION = 256, OPT_CSV, OPT_TSV, OPT_OCSV, OPT_OTSV, OPT_NAMES,
-	OPT_MAP, OPT_UNIT, OPT_REPLACE,
+	OPT_MAP, OPT_UNIT, OPT_REPLACE, OPT_PROGRESS, OPT_NO_PROGRESS,
 	OPT_PARAM = 2048	/* + index of the parameter */
 };
 
@@ -36,6 +39,8 @@ static const struct option common_opts[] = {
 	{ "precision", required_argument, NULL, 'p' },
 	{ "keep-going", no_argument, NULL, 'k' },
 	{ "replace", no_argument, NULL, OPT_REPLACE },
+	{ "progress", no_argument, NULL, OPT_PROGRESS },
+	{ "no-progress", no_argument, NULL, OPT_NO_PROGRESS },
 };
 #define NCOMMON (sizeof(common_opts) / sizeof(common_opts[0]))
 
@@ -53,9 +58,14 @@ static const char common_help[] =
 "  -k, --keep-going      write bad records with empty results and a status\n"
 "                        column, count them, exit 1 at the end\n"
 "  --replace             overwrite result columns already in the input\n"
+"  --progress, --no-progress\n"
+"                        progress on stderr always, or never (default:\n"
+"                        when stderr is a terminal, stdout is not, and the\n"
+"                        job runs longer than a second)\n"
 "  -h, --help            show this help;  --version  show the version\n";
 
 static struct erk *current;	/* for the exit paths' flush */
+static double insize;		/* bytes of a regular file on stdin, or 0 */
 static volatile sig_atomic_t stop_signal;	/* a SIGTERM etc. to obey */
 /* option tables: static, so the exit paths inside getopt's loop leak nothing */
 #define MAXOPTS 128
@@ -85,10 +95,14 @@ static int	parse_param(const struct rec_reader *, const struct erk_param *,
 		    double *, char *, size_t);
 static void	bad_option(const struct option *, const char *)
 		    __attribute__((noreturn));
+static const char *option_near(const struct option *, const char *, size_t);
+static const char *column_list(const struct erk *, char *, size_t);
 static void	check_value(const struct erk_param *);
 static int	close_stdout(void);
 static void	check_results(struct erk *);
 static size_t	utf8_len(const unsigned char *, size_t);
+static void	start_progress(void);
+static void	show_progress(const struct erk *);
 
 void
 erk_usage(const char *fmt, ...)
@@ -100,6 +114,7 @@ erk_usage(const char *fmt, ...)
 	if (hook)	/* what was already made goes out first */
 		hook();
 	fflush(stdout);
+	progress_clear();
 	fprintf(stderr, "%s: ", progname);
 	va_start(ap, fmt);
 	vfprintf(stderr, fmt, ap);
@@ -128,16 +143,50 @@ erk_parse_option_number(const char *opt, const char *arg)
 	}
 }
 
+/*
+ * The one parser of whole numbers in options: the n bytes at s are an
+ * optional '-' and decimal digits, nothing else (no space, no '+', no
+ * exponent), from lo to hi.  0 with *v set, or -1.  Every count, size
+ * and seed of every program comes through here, so "4294967298" is out
+ * of range rather than 2 after a cast.
+ */
+int
+erk_whole(const char *s, size_t n, long lo, long hi, long *v)
+{
+	unsigned long x = 0, lim;
+	size_t i = 0;
+	int neg = 0;
+
+	if (n > 0 && s[0] == '-') {
+		neg = 1;
+		i = 1;
+	}
+	if (i == n)
+		return -1;
+	lim = neg ? (unsigned long)LONG_MAX + 1 : (unsigned long)LONG_MAX;
+	for (; i < n; i++) {
+		if (s[i] < '0' || s[i] > '9')
+			return -1;
+		if (x > (lim - (unsigned long)(s[i] - '0')) / 10)
+			return -1;	/* beyond a long */
+		x = 10 * x + (unsigned long)(s[i] - '0');
+	}
+	if (neg)
+		*v = x == (unsigned long)LONG_MAX + 1 ? LONG_MIN : -(long)x;
+	else
+		*v = (long)x;
+	if (*v < lo || *v > hi)
+		return -1;
+	return 0;
+}
+
 /* A whole number option from lo to hi, or a usage error. */
 long
 erk_parse_option_count(const char *opt, const char *arg, long lo, long hi)
 {
-	char *end;
 	long v;
 
-	errno = 0;
-	v = strtol(arg, &end, 10);
-	if (*arg == '\0' || *end != '\0' || errno || v < lo || v > hi)
+	if (erk_whole(arg, strlen(arg), lo, hi, &v) != 0)
 		erk_usage("%s: a whole number from %ld to %ld, not '%s'", opt,
 		    lo, hi, arg);
 	return v;
@@ -148,7 +197,7 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 {
 	struct option *lo;
 	size_t nprog = 0, i, n;
-	char *so, *end;
+	char *so;
 	long v;
 	int c;
 
@@ -237,10 +286,7 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 			break;
 		}
 		case 'p':
-			errno = 0;
-			v = strtol(optarg, &end, 10);
-			if (*optarg == '\0' || *end != '\0' || v < 1 ||
-			    v > 17)
+			if (erk_whole(optarg, strlen(optarg), 1, 17, &v) != 0)
 				erk_usage("-p: precision must be 1 to 17 "
 				    "significant digits: '%s'", optarg);
 			e->prec = (int)v;
@@ -250,6 +296,12 @@ erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
 			break;
 		case OPT_REPLACE:
 			e->replace = 1;
+			break;
+		case OPT_PROGRESS:
+			progress_mode = PROGRESS_ON;
+			break;
+		case OPT_NO_PROGRESS:
+			progress_mode = PROGRESS_OFF;
 			break;
 		case '?':
 			bad_option(lo, argv[optind - 1]);
@@ -301,9 +353,18 @@ apply_lists(struct erk *e)
 					n += snprintf(buf + n, sizeof(buf) -
 					    (size_t)n, "%s%s", i ? ", " : "",
 					    e->spec->par[i].name);
+				const char *pn[MAXOPTS], *near;
+
+				for (i = 0; i < e->spec->npar && i < MAXOPTS;
+				    i++)
+					pn[i] = e->spec->par[i].name;
+				near = nearest_name(item, (size_t)(eq - item),
+				    pn, i);
 				erk_usage("%s: %s has no quantity '%.*s' (it "
-				    "has %s)", k ? "--unit" : "--map",
-				    e->spec->name, (int)(eq - item), item, buf);
+				    "has %s)%s%s%s", k ? "--unit" : "--map",
+				    e->spec->name, (int)(eq - item), item, buf,
+				    near ? "; did you mean " : "",
+				    near ? near : "", near ? "?" : "");
 			}
 			if (k == 0) {
 				p->colname = eq + 1;
@@ -360,6 +421,8 @@ check_value(const struct erk_param *p)
 static void
 bad_option(const struct option *lo, const char *arg)
 {
+	const struct option *lo0 = lo;
+	const char *near;
 	size_t n;
 
 	if (arg != NULL && strncmp(arg, "--", 2) == 0) {
@@ -371,6 +434,10 @@ bad_option(const struct option *lo, const char *arg)
 				erk_usage("option --%s %s", lo->name,
 				    lo->has_arg ? "needs a value" :
 				    "takes no value");
+		near = option_near(lo0, arg, n);
+		if (near)
+			erk_usage("unknown option --%.*s; did you mean --%s?",
+			    (int)n, arg, near);
 		erk_usage("unknown or ambiguous option --%.*s", (int)n, arg);
 	}
 	if (optopt > 0 && optopt < 256 && strchr("dp", optopt))
@@ -378,6 +445,19 @@ bad_option(const struct option *lo, const char *arg)
 	if (optopt > 0 && optopt < 256)
 		erk_usage("unknown option -%c", optopt);
 	erk_usage("unknown option '%s'", arg ? arg : "");
+}
+
+/* the option name nearest to the n bytes at s, or NULL */
+static const char *
+option_near(const struct option *lo, const char *s, size_t n)
+{
+	const char *names[MAXOPTS];
+	size_t k = 0;
+
+	for (; lo->name && k < MAXOPTS; lo++)
+		if (lo->name[0] != '\001')
+			names[k++] = lo->name;
+	return nearest_name(s, n, names, k);
 }
 
 static struct erk_param *
@@ -542,7 +622,29 @@ erk_open(struct erk *e)
 	resolve(e);
 	if (e->readonly)
 		e->opened = 1;
+	start_progress();
 	return 1;
+}
+
+/* The record loop's meter: records, and the share of a file read. */
+static void
+start_progress(void)
+{
+	struct stat st;
+
+	insize = fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode) &&
+	    st.st_size > 0 ? (double)st.st_size : 0;
+	progress_start("reading", "records", 0);
+}
+
+static void
+show_progress(const struct erk *e)
+{
+	off_t pos;
+
+	pos = insize > 0 ? lseek(STDIN_FILENO, 0, SEEK_CUR) : -1;
+	progress_update((double)e->nrec, pos >= 0 ? (double)pos / insize :
+	    -1);
 }
 
 void
@@ -677,20 +779,63 @@ read_header(struct erk *e)
 	return 1;
 }
 
+/* "a, b, c": the input's columns, for messages */
+static const char *
+column_list(const struct erk *e, char *buf, size_t size)
+{
+	size_t i, n = 0;
+
+	buf[0] = '\0';
+	for (i = 0; i < e->nnames && n + 80 < size; i++)
+		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
+		    e->names[i]);
+	if (i < e->nnames)
+		snprintf(buf + n, size - n, ", ...");
+	return buf;
+}
+
+/*
+ * The one missing-column message: what is missing (fmt), the columns
+ * there are, and the nearest column to one of the names wanted (a
+ * comma-separated list) when only case or a letter differs.
+ */
+void
+erk_missing(const struct erk *e, const char *want, const char *fmt, ...)
+{
+	char head[512], have[1024], hint[256];
+	const char *w, *c, *near = NULL;
+	va_list ap;
+	size_t n;
+
+	va_start(ap, fmt);
+	vsnprintf(head, sizeof(head), fmt, ap);
+	va_end(ap);
+	hint[0] = '\0';
+	for (w = want; w && *w && near == NULL; w = *c ? c + 1 : c) {
+		c = w + strcspn(w, ",");
+		n = (size_t)(c - w);
+		near = nearest_name(w, n, (const char *const *)e->names,
+		    e->nnames);
+		if (near && strchr(want, ','))
+			snprintf(hint, sizeof(hint), "; did you mean %s for "
+			    "%.*s?", near, (int)n, w);
+		else if (near)
+			snprintf(hint, sizeof(hint), "; did you mean %s?",
+			    near);
+	}
+	if (e->nnames == 0)
+		die("%s; the input has no columns", head);
+	die("%s; the columns are: %s%s", head, column_list(e, have,
+	    sizeof(have)), hint);
+}
+
 /* Find each quantity's column. */
 static void
 resolve(struct erk *e)
 {
-	char have[1024];
-	size_t i, j, n = 0;
+	size_t i, j;
 	int col;
 
-	have[0] = '\0';
-	for (i = 0; i < e->nnames && n < sizeof(have) - 80; i++)
-		n += (size_t)snprintf(have + n, sizeof(have) - n, "%s%s",
-		    i ? ", " : "", e->names[i]);
-	if (i < e->nnames)
-		snprintf(have + n, sizeof(have) - n, ", ...");
 	for (i = 0; i < e->spec->npar; i++) {
 		struct erk_param *p = &e->spec->par[i];
 
@@ -711,10 +856,10 @@ resolve(struct erk *e)
 			    "option --%s", p->name, p->colname, p->name);
 		if (col < 0 && !p->optset && (p->flags & PAR_REQUIRED)) {
 			if (p->flags & PAR_NOOPTION)
-				die("missing column %s; the columns are: %s",
-				    p->colname, have);
-			die("missing column %s (or option --%s); the columns "
-			    "are: %s", p->colname, p->name, have);
+				erk_missing(e, p->colname, "missing column %s",
+				    p->colname);
+			erk_missing(e, p->colname, "missing column %s (or "
+			    "option --%s)", p->colname, p->name);
 		}
 		p->col = col;
 	}
@@ -821,6 +966,8 @@ erk_next(struct erk *e)
 		e->rowsout = 0;
 		e->cur++;
 		if (!fill_window(e)) {
+			progress_count((double)e->nrec, insize > 0 ? 1 : -1);
+			progress_done();
 			/* comments and blank lines after the last record */
 			rec_put(&e->out, e->pend, e->pendlen);
 			e->pendlen = 0;
@@ -836,6 +983,8 @@ erk_next(struct erk *e)
 			sl->prelen = 0;
 		}
 		e->nrec++;
+		if ((e->nrec & 1023) == 0)
+			show_progress(e);
 		e->failed = 0;
 		for (i = 0; i < e->nout; i++)
 			e->cells[i].kind = CELL_EMPTY;
