@@ -17,11 +17,15 @@
 
 #include "cheb.h"
 #include "erk.h"
+#include "lagvar.h"
 #include "num.h"
 #include "util.h"
 
 #define MAXPAR	(CHEB_MAXVAR + 4)
 #define MAXDEG	256		/* degree tuples for --cv */
+#define MAXRATE	64		/* --lag-rates */
+#define LAG_CV_FOLDS 5		/* folds choosing the rate of lag(COL,cv)
+				   without --cv */
 
 static struct erk_param par[MAXPAR];
 static size_t npar;
@@ -37,9 +41,18 @@ static const char *target, *outpath, *bounds_arg;
 static int vpar[CHEB_MAXVAR], p_target = -1, p_t = -1, p_x = -1;
 static int derive = -1;		/* the variable derived from t and x */
 
+/* lagged variables, lag(COL,RATE): u_f of the column COL along t */
+static struct lagvar lagv[CHEB_MAXVAR];
+static int islag[CHEB_MAXVAR], nlag;
+static int cvvar = -1;		/* the lag(COL,cv) variable, or -1 */
+static double rates[MAXRATE] = { 10, 20, 50, 100, 200, 500, 1000 };
+static int nrates = 7, have_rates;
+static struct lagvar cvlag[MAXRATE];	/* cvvar at each of the rates */
+
 enum { OPT_VARS = 512, OPT_TARGET, OPT_INVERSE, OPT_METHOD, OPT_DEGREE,
 	OPT_NODES, OPT_POWER, OPT_RIDGE, OPT_BOUNDS, OPT_CLAMP, OPT_CV,
-	OPT_CVBLOCK, OPT_PARTIAL, OPT_MERGE, OPT_THREADS, OPT_WINDOW };
+	OPT_CVBLOCK, OPT_PARTIAL, OPT_MERGE, OPT_THREADS, OPT_WINDOW,
+	OPT_LAG_RATES };
 
 static const struct option longopts[] = {
 	{ "vars", required_argument, NULL, OPT_VARS },
@@ -58,12 +71,16 @@ static const struct option longopts[] = {
 	{ "merge", no_argument, NULL, OPT_MERGE },
 	{ "threads", required_argument, NULL, OPT_THREADS },
 	{ "window", required_argument, NULL, OPT_WINDOW },
+	{ "lag-rates", required_argument, NULL, OPT_LAG_RATES },
 	{ "output", required_argument, NULL, 'o' },
 	{ NULL, 0, NULL, 0 }
 };
 
 static const char options_help[] =
-"  --vars LIST           the model's variables, e.g. x,v,E (1 to 8)\n"
+"  --vars LIST           the model's variables, e.g. x,v,E (1 to 8);\n"
+"                        lag(u,RATE) is column u through the first-order\n"
+"                        lag du_f/dt = -RATE (u_f - u) along t (RATE in\n"
+"                        1/s, or cv: chosen by cross-validation)\n"
 "  --target NAME         the fitted quantity (default f; E with --inverse)\n"
 "  --inverse             the variable f enters as |f| (E(x, v, |f|))\n"
 "  --degree LIST         degree per variable, e.g. 11,11,4; with --cv a\n"
@@ -85,7 +102,9 @@ static const char options_help[] =
 "  -o, --output FILE     write to FILE instead of standard output\n"
 "  --threads N           worker threads (default: the online processors)\n"
 "  --window W            a variable v missing from the input is derived\n"
-"                        from t and x over W records each side (default 1)\n";
+"                        from t and x over W records each side (default 1)\n"
+"  --lag-rates LIST      the rates (1/s) lag(COL,cv) chooses from (default\n"
+"                        10,20,50,100,200,500,1000)\n";
 
 static int	opt(int, const char *);
 static void	declare(int, char **);
@@ -95,13 +114,19 @@ static char	**split(const char *, int *);
 static void	parse_ints(const char *, const char *, int *, int, int);
 static void	parse_degrees(const char *);
 static void	parse_bounds(const char *);
+static void	parse_rates(const char *);
+static void	declare_lag(int);
+static void	check_lags(void);
+static void	lag_record(struct erk *, double *, double *);
+static int	in_bounds(struct erk *, int, double *);
+static int	choose_rate(const struct cheb_sums *);
 static void	prepare(void);
-static void	read_records(struct erk *, struct cheb_acc *);
+static void	read_records(struct erk *, struct cheb_acc **, int);
 static void	merge_files(int, char **, struct cheb_sums *);
 static FILE	*output(void);
 static void	finish(FILE *);
 static void	write_model(const struct cheb_sums *);
-static void	write_cv(struct erk *, const struct cheb_sums *);
+static void	write_cv(struct erk *, const struct cheb_sums *, int);
 
 static const struct erk_spec spec_template = {
 	"erfit",
@@ -178,6 +203,9 @@ opt(int c, const char *arg)
 	case OPT_WINDOW:
 		window = (int)erk_parse_option_count("--window", arg, 1, 64);
 		return 0;
+	case OPT_LAG_RATES:
+		parse_rates(arg);
+		return 0;
 	case 'o':
 		outpath = arg;
 		return 0;
@@ -185,7 +213,7 @@ opt(int c, const char *arg)
 	return -1;
 }
 
-/* a comma-separated list, each item non-empty */
+/* a comma-separated list */
 static char **
 split(const char *s, int *n)
 {
@@ -194,8 +222,9 @@ split(const char *s, int *n)
 	size_t len;
 
 	for (*n = 0;; p = c + 1) {
-		c = strchr(p, ',');
-		len = c ? (size_t)(c - p) : strlen(p);
+		/* a comma inside parentheses, lag(u,100), is not a separator */
+		len = lagvar_item(p);
+		c = p[len] == ',' ? (char *)p + len : NULL;
 		v = xrealloc(v, (size_t)(*n + 1) * sizeof(*v));
 		v[*n] = xmalloc(len + 1);
 		memcpy(v[*n], p, len);
@@ -303,6 +332,28 @@ parse_bounds(const char *arg)
 	free(v);
 }
 
+/* --lag-rates: the rates lag(COL,cv) chooses from */
+static void
+parse_rates(const char *arg)
+{
+	char **v;
+	int n, i;
+
+	v = split(arg, &n);
+	if (n > MAXRATE)
+		erk_usage("--lag-rates: at most %d rates", MAXRATE);
+	for (i = 0; i < n; i++) {
+		rates[i] = erk_parse_option_number("--lag-rates", v[i]);
+		if (!(rates[i] > 0) || !isfinite(rates[i]))
+			erk_usage("--lag-rates: rates > 0 (1/s), not '%s'",
+			    v[i]);
+		free(v[i]);
+	}
+	free(v);
+	nrates = n;
+	have_rates = 1;
+}
+
 /* The fit's setup from the options, checked. */
 static void
 prepare(void)
@@ -362,6 +413,11 @@ prepare(void)
 	}
 	if (clamp && !bounds_arg)
 		erk_usage("--clamp goes with --bounds");
+	if (have_rates && cvvar < 0)
+		erk_usage("--lag-rates goes with a variable lag(COL,cv)");
+	if (cvvar >= 0 && partial)
+		erk_usage("%s: --partial needs the rate (partial sums of "
+		    "slices must be of one fit)", names[cvvar]);
 	if (folds && outpath)
 		erk_usage("--cv writes its table to standard output, not -o");
 }
@@ -393,6 +449,10 @@ declare(int argc, char **argv)
 				erk_usage("--vars: %s twice", names[d]);
 		if (strcmp(names[d], target) == 0)
 			erk_usage("--vars: %s is the target", names[d]);
+		if (strncmp(names[d], "lag(", 4) == 0) {
+			declare_lag(d);
+			continue;
+		}
 		vpar[d] = erk_param_add(par, &npar, MAXPAR,
 		    names[d], 0, "a model variable");
 		if (strcmp(names[d], "v") == 0)
@@ -408,6 +468,32 @@ declare(int argc, char **argv)
 		p_x = erk_param_add(par, &npar, MAXPAR,
 		    "x", 0, "displacement, to derive v");
 	}
+	if (nlag)
+		p_t = erk_param_add(par, &npar, MAXPAR,
+		    "t", 0, "time, for the lagged variables");
+}
+
+/* Variable d is lag(COL,RATE): it reads COL (and t). */
+static void
+declare_lag(int d)
+{
+	char err[256];
+	int r;
+
+	if (lagvar_parse(names[d], 1, &lagv[d], err, sizeof(err)) != 1)
+		erk_usage("--vars: %s", err);
+	islag[d] = 1;
+	nlag++;
+	vpar[d] = erk_param_add(par, &npar, MAXPAR, lagv[d].col, 0,
+	    "a lagged quantity");
+	if (lagv[d].rate != LAGVAR_CV)
+		return;
+	if (cvvar >= 0)
+		erk_usage("--vars: one lag(COL,cv) at a time (%s and %s)",
+		    names[cvvar], names[d]);
+	cvvar = d;
+	for (r = 0; r < MAXRATE; r++)
+		cvlag[r] = lagv[d];
 }
 
 /* --merge: the partial files' sum, as a model or as sums again */
@@ -448,11 +534,13 @@ int
 main(int argc, char **argv)
 {
 	struct erk_spec spec = spec_template;
-	struct cheb_sums sums;
-	struct cheb_acc *acc;
+	struct cheb_sums sums[MAXRATE];
+	struct cheb_acc *acc[MAXRATE];
+	struct cheb_model m;
 	struct erk e;
 	char err[512];
 	FILE *fp;
+	int r, nacc, best = 0, nth;
 
 	progname = "erfit";
 	declare(argc, argv);
@@ -468,47 +556,136 @@ main(int argc, char **argv)
 	if (nnames == 0)
 		erk_usage("--vars is needed");
 	prepare();
-	acc = cheb_acc_new(&setup_m, folds ? folds : 1, cvblock, nthreads ?
-	    nthreads : default_threads(), err, sizeof(err));
-	if (acc == NULL)
-		die("%s", err);
+	/* lag(COL,cv): one fit per rate, the threads shared among them */
+	nacc = cvvar >= 0 ? nrates : 1;
+	nth = nthreads ? nthreads : default_threads();
+	nth = nth / nacc > 1 ? nth / nacc : 1;
+	for (r = 0; r < nacc; r++) {
+		m = setup_m;
+		if (cvvar >= 0) {
+			cvlag[r].rate = rates[r];
+			lagvar_reset(&cvlag[r]);
+			if (lagvar_name(m.name[cvvar], CHEB_NAMESZ,
+			    lagv[cvvar].col, rates[r]) >= CHEB_NAMESZ)
+				erk_usage("%s: the name at rate %g is too long",
+				    names[cvvar], rates[r]);
+		}
+		acc[r] = cheb_acc_new(&m, folds ? folds : cvvar >= 0 ?
+		    LAG_CV_FOLDS : 1, cvblock, nth, err, sizeof(err));
+		if (acc[r] == NULL)
+			die("%s", err);
+	}
 	if (derive >= 0)
 		erk_window(&e, window);
 	e.readonly = 1;
 	if (erk_open(&e))
-		read_records(&e, acc);
-	if (cheb_acc_end(acc, &sums, err, sizeof(err)) != 0)
-		die("%s", err);
-	cheb_acc_free(acc);
-	if (sums.m.nclamped > 0)
-		warnx("%.0f record%s clamped to --bounds", sums.m.nclamped,
-		    sums.m.nclamped == 1 ? "" : "s");
-	if (derive >= 0 && !erk_have(&par[vpar[derive]])) {
-		strcpy(sums.m.derived, "v");
-		strcpy(sums.m.dt, "t");
-		strcpy(sums.m.dx, "x");
-		sums.m.dwindow = window;
+		read_records(&e, acc, nacc);
+	for (r = 0; r < nacc; r++) {
+		if (cheb_acc_end(acc[r], &sums[r], err, sizeof(err)) != 0)
+			die("%s", err);
+		cheb_acc_free(acc[r]);
+		if (derive >= 0 && !erk_have(&par[vpar[derive]])) {
+			strcpy(sums[r].m.derived, "v");
+			strcpy(sums[r].m.dt, "t");
+			strcpy(sums[r].m.dx, "x");
+			sums[r].m.dwindow = window;
+		}
 	}
+	if (cvvar >= 0 && !folds)
+		best = choose_rate(sums);
+	if (sums[best].m.nclamped > 0)
+		warnx("%.0f record%s clamped to --bounds",
+		    sums[best].m.nclamped, sums[best].m.nclamped == 1 ? "" :
+		    "s");
 	if (folds)
-		write_cv(&e, &sums);
+		write_cv(&e, sums, nacc);
 	else if (partial) {
 		fp = output();
-		if (cheb_sums_write(fp, &sums) != 0)
+		if (cheb_sums_write(fp, &sums[0]) != 0)
 			finish(fp);
 		finish(fp);
 	} else
-		write_model(&sums);
-	cheb_sums_free(&sums);
+		write_model(&sums[best]);
+	for (r = 0; r < nacc; r++)
+		cheb_sums_free(&sums[r]);
 	return erk_close(&e);
+}
+
+/* The lagged variables need their columns, and t as a column. */
+static void
+check_lags(void)
+{
+	int d;
+
+	for (d = 0; d < nnames; d++) {
+		if (!islag[d])
+			continue;
+		if (!erk_have(&par[vpar[d]]))
+			die("missing column %s, lagged in %s (or option --%s)",
+			    par[vpar[d]].colname, names[d], lagv[d].col);
+		if (par[p_t].col < 0)
+			die("%s needs the time: missing column %s",
+			    names[d], par[p_t].colname);
+	}
+}
+
+/*
+ * The lagged variables at this record, in record order and before
+ * anything else is read: a record whose t or lagged columns are bad is
+ * left out of the lags (lagvar_next); any other record goes into them.
+ * xcv: lag(COL,cv) at each of the rates.
+ */
+static void
+lag_record(struct erk *e, double *x, double *xcv)
+{
+	double t, u[CHEB_MAXVAR];
+	int d, r;
+
+	t = erk_get(e, &par[p_t]);
+	for (d = 0; d < nnames; d++)
+		if (islag[d])
+			u[d] = erk_get(e, &par[vpar[d]]);
+	if (erk_failed(e))
+		t = NAN;
+	for (d = 0; d < nnames; d++)
+		if (islag[d] && d != cvvar)
+			x[d] = lagvar_next(&lagv[d], t, u[d]);
+	if (cvvar >= 0)
+		for (r = 0; r < nrates; r++)
+			xcv[r] = lagvar_next(&cvlag[r], t, u[cvvar]);
+}
+
+/*
+ * Variable d's value *x inside --bounds: 1 when clamped to them (--clamp),
+ * else 0; outside them without --clamp the record is bad.
+ */
+static int
+in_bounds(struct erk *e, int d, double *x)
+{
+	char a[NUM_BUFSZ], b[NUM_BUFSZ], c[NUM_BUFSZ];
+	double lo = setup_m.lo[d], hi = setup_m.hi[d];
+
+	if (erk_failed(e) || isnan(lo) || (*x >= lo && *x <= hi))
+		return 0;
+	if (clamp) {
+		*x = *x < lo ? lo : hi;
+		return 1;
+	}
+	num_format(lo, a);
+	num_format(hi, b);
+	num_format(*x, c);
+	erk_fail(e, &par[vpar[d]], "%s%s%s%s outside --bounds [%s, %s] "
+	    "(--clamp to clamp it)", islag[d] ? names[d] : "", islag[d] ?
+	    " " : "", d == setup_m.absvar ? "|value| " : "", c, a, b);
+	return 0;
 }
 
 /* The record loop: each record's variables and target into the sums. */
 static void
-read_records(struct erk *e, struct cheb_acc *acc)
+read_records(struct erk *e, struct cheb_acc **acc, int nacc)
 {
-	double x[CHEB_MAXVAR], y, lo, hi;
-	char a[NUM_BUFSZ], b[NUM_BUFSZ], c[NUM_BUFSZ];
-	int d, derived = 0, cl;
+	double x[CHEB_MAXVAR], xcv[MAXRATE], y;
+	int d, r, derived = 0, cl, clr[MAXRATE];
 
 	if (derive >= 0 && !erk_have(&par[vpar[derive]])) {
 		if (!erk_have(&par[p_t]) || !erk_have(&par[p_x]))
@@ -516,39 +693,35 @@ read_records(struct erk *e, struct cheb_acc *acc)
 			    "it)");
 		derived = 1;
 	}
+	check_lags();
 	for (d = 0; d < nnames; d++)
-		if (d != derive && !erk_have(&par[vpar[d]]))
+		if (d != derive && !islag[d] && !erk_have(&par[vpar[d]]))
 			die("missing column %s (or option --%s)",
 			    par[vpar[d]].colname, names[d]);
 	while (erk_next(e)) {
+		if (nlag)
+			lag_record(e, x, xcv);
 		for (d = 0, cl = 0; d < nnames; d++) {
-			x[d] = d == derive && derived ? erk_velocity(e,
-			    &par[p_t], &par[p_x], window) :
-			    erk_get(e, &par[vpar[d]]);
+			if (d == cvvar)
+				continue;	/* per rate, below */
+			if (!islag[d])
+				x[d] = d == derive && derived ?
+				    erk_velocity(e, &par[p_t], &par[p_x],
+				    window) : erk_get(e, &par[vpar[d]]);
 			if (d == setup_m.absvar)
 				x[d] = fabs(x[d]);
-			lo = setup_m.lo[d];
-			hi = setup_m.hi[d];
-			if (erk_failed(e) || isnan(lo) || (x[d] >= lo &&
-			    x[d] <= hi))
-				continue;
-			if (clamp) {
-				x[d] = x[d] < lo ? lo : hi;
-				cl = 1;
-				continue;
-			}
-			num_format(lo, a);
-			num_format(hi, b);
-			num_format(x[d], c);
-			erk_fail(e, &par[vpar[d]], "%s%s outside --bounds "
-			    "[%s, %s] (--clamp to clamp it)", d ==
-			    setup_m.absvar ? "|value| " : "", c, a, b);
+			cl |= in_bounds(e, d, &x[d]);
 		}
+		for (r = 0; r < nacc; r++)
+			clr[r] = cl | (cvvar >= 0 ? in_bounds(e, cvvar,
+			    &xcv[r]) : 0);
 		y = erk_get(e, &par[p_target]);
-		if (!erk_failed(e)) {
-			cheb_acc_add(acc, x, y);
-			if (cl)
-				cheb_acc_clamped(acc);
+		for (r = 0; r < nacc && !erk_failed(e); r++) {
+			if (cvvar >= 0)
+				x[cvvar] = xcv[r];
+			cheb_acc_add(acc[r], x, y);
+			if (clr[r])
+				cheb_acc_clamped(acc[r]);
 		}
 		erk_emit(e);
 	}
@@ -628,33 +801,79 @@ write_model(const struct cheb_sums *s)
 	cheb_model_free(&m);
 }
 
-/* One row per degree tuple: the degrees, e on the training data, e held
-   out (6.12), and the condition estimate (lsq). */
-static void
-write_cv(struct erk *e, const struct cheb_sums *s)
+/*
+ * lag(COL,cv) without --cv: the rate whose fit at the degree has the
+ * least held-out error (6.12) over LAG_CV_FOLDS folds; said on stderr.
+ */
+static int
+choose_rate(const struct cheb_sums *s)
 {
-	const char *cols[CHEB_MAXVAR + 3];
-	char name[CHEB_MAXVAR][CHEB_NAMESZ + 8], err[512];
+	char err[512], a[NUM_BUFSZ], b[NUM_BUFSZ];
+	double ecv, etr, cond, least = NAN;
+	int r, best = -1;
+
+	for (r = 0; r < nrates; r++) {
+		num_format(rates[r], a);
+		if (cheb_cv(&s[r], degs[0], ridge, &ecv, &etr, &cond, err,
+		    sizeof(err)) != 0) {
+			warnx("%s: rate %s: %s", names[cvvar], a, err);
+			continue;
+		}
+		if (!isnan(ecv) && (best < 0 || ecv < least)) {
+			best = r;
+			least = ecv;
+		}
+	}
+	if (best < 0)
+		die("%s: no rate gives a fit", names[cvvar]);
+	num_format(rates[best], a);
+	num_format(least, b);
+	warnx("%s: rate %s 1/s chosen by %d-fold cross-validation (e_cv %s)",
+	    names[cvvar], a, LAG_CV_FOLDS, b);
+	return best;
+}
+
+/* One row per rate of lag(COL,cv) (if any) and degree tuple: the
+   degrees, the rate, e on the training data, e held out (6.12), and the
+   condition estimate (lsq).  A lagged variable's degree column is
+   deg_lag_COL_RATE (no parentheses or commas in a column name). */
+static void
+write_cv(struct erk *e, const struct cheb_sums *s, int nacc)
+{
+	const char *cols[CHEB_MAXVAR + 4];
+	char name[CHEB_MAXVAR][CHEB_NAMESZ + 8], err[512], *p;
 	double ecv, etr, cond;
-	int k, d, n = nnames;
+	int k, d, r, n = nnames, c;
 
 	for (d = 0; d < n; d++) {
 		snprintf(name[d], sizeof(name[d]), "deg_%s", names[d]);
+		if (islag[d]) {
+			for (p = name[d]; *p; p++)
+				if (*p == '(' || *p == ',')
+					*p = '_';
+			*strchr(name[d], ')') = '\0';
+		}
 		cols[d] = name[d];
 	}
-	cols[n] = "e_train";
-	cols[n + 1] = "e_cv";
-	cols[n + 2] = method == CHEB_LSQ ? "cond" : NULL;
-	erk_columns(e, cols, (size_t)n + 3);
-	for (k = 0; k < ndeg; k++) {
-		if (cheb_cv(s, degs[k], ridge, &ecv, &etr, &cond, err,
-		    sizeof(err)) != 0)
-			die("degree %d...: %s", degs[k][0], err);
-		for (d = 0; d < n; d++)
-			erk_num(e, (size_t)d, degs[k][d]);
-		erk_num(e, (size_t)n, etr);
-		erk_num(e, (size_t)n + 1, ecv);
-		erk_num(e, (size_t)n + 2, cond);
-		erk_row(e);
-	}
+	c = n;
+	if (cvvar >= 0)
+		cols[c++] = "lag_rate";
+	cols[c] = "e_train";
+	cols[c + 1] = "e_cv";
+	cols[c + 2] = method == CHEB_LSQ ? "cond" : NULL;
+	erk_columns(e, cols, (size_t)c + 3);
+	for (r = 0; r < nacc; r++)
+		for (k = 0; k < ndeg; k++) {
+			if (cheb_cv(&s[r], degs[k], ridge, &ecv, &etr, &cond,
+			    err, sizeof(err)) != 0)
+				die("degree %d...: %s", degs[k][0], err);
+			for (d = 0; d < n; d++)
+				erk_num(e, (size_t)d, degs[k][d]);
+			if (cvvar >= 0)
+				erk_num(e, (size_t)n, rates[r]);
+			erk_num(e, (size_t)c, etr);
+			erk_num(e, (size_t)c + 1, ecv);
+			erk_num(e, (size_t)c + 2, cond);
+			erk_row(e);
+		}
 }

@@ -15,6 +15,7 @@
 
 #include "cheb.h"
 #include "erk.h"
+#include "lagvar.h"
 #include "num.h"
 #include "roots.h"
 #include "util.h"
@@ -37,6 +38,11 @@ static int fvpar[CHEB_MAXVAR];	/* --forward's variables */
 static int p_target = -1, p_t = -1, p_x = -1, p_group = -1;
 static long nclamped;		/* records taken at the bounds */
 static int derive = -1;		/* the model variable derived from t, x */
+/* lagged variables, lag(COL,RATE): u_f of column COL along t, recomputed
+   here record by record as erfit computed them */
+static struct lagvar lagv[CHEB_MAXVAR];
+static int islag[CHEB_MAXVAR], nlag, p_lagt = -1;
+static double lagval[CHEB_MAXVAR];	/* at the current record */
 
 enum { OPT_MODEL = 'm', OPT_SUMMARY = 512, OPT_SUMMARY_BY, OPT_STRICT,
 	OPT_FORWARD, OPT_EMIN, OPT_EMAX, OPT_GRID, OPT_AT, OPT_WINDOW,
@@ -82,6 +88,8 @@ static const char options_help[] =
 static int	opt(int, const char *);
 static void	load(const char *, struct cheb_model *);
 static void	setup(void);
+static void	check_lags(void);
+static void	lag_record(struct erk *);
 static void	predict(struct erk *);
 static int	out_of_bounds(struct erk *, const double *);
 static void	inverse(struct erk *);
@@ -186,6 +194,14 @@ setup(void)
 	int d;
 
 	for (d = 0; d < model.nvar; d++) {
+		if (lagvar_parse(model.name[d], 0, &lagv[d], NULL, 0) == 1) {
+			/* checked when read */
+			islag[d] = 1;
+			nlag++;
+			vpar[d] = erk_param_add(par, &npar, MAXPAR,
+			    lagv[d].col, 0, "a lagged quantity");
+			continue;
+		}
 		vpar[d] = erk_param_add(par, &npar, MAXPAR,
 		    model.name[d], 0, "a model variable");
 		if (strcmp(model.name[d], "v") == 0 ||
@@ -202,6 +218,9 @@ setup(void)
 		if (model.dwindow > 0)
 			window = model.dwindow;
 	}
+	if (nlag)
+		p_lagt = erk_param_add(par, &npar, MAXPAR, "t",
+		    PAR_NOOPTION, "time, for the lagged variables");
 	if (fwd_path) {
 		for (d = 0; d < fwd.nvar; d++)
 			fvpar[d] = strcmp(fwd.name[d], model.target) == 0 ? -1 :
@@ -258,6 +277,12 @@ main(int argc, char **argv)
 			emax = fwd.hi[d];
 		if (!(emin <= emax))
 			erk_usage("--emin must not exceed --emax");
+		for (d = 0; d < fwd.nvar; d++)
+			if (strncmp(fwd.name[d], "lag(", 4) == 0)
+				break;
+		if (nlag || d < fwd.nvar)
+			erk_usage("--forward: the inverse of models with "
+			    "lagged variables is not provided");
 	}
 	if (e.argi < argc)
 		erk_usage("unexpected argument '%s'", argv[e.argi]);
@@ -273,8 +298,9 @@ main(int argc, char **argv)
 			write_summary(&e);
 		return erk_close(&e);
 	}
+	check_lags();
 	for (d = 0; d < model.nvar; d++)
-		if (d != derive && !erk_have(&par[vpar[d]]))
+		if (d != derive && !islag[d] && !erk_have(&par[vpar[d]]))
 			die("missing column %s, a variable of the model",
 			    model.name[d]);
 	if (derive >= 0 && !erk_have(&par[vpar[derive]]) &&
@@ -293,6 +319,8 @@ main(int argc, char **argv)
 	if (!summary)
 		erk_columns(&e, outnames, 2);
 	while (erk_next(&e)) {
+		if (nlag)
+			lag_record(&e);
 		if (fwd_path)
 			inverse(&e);
 		else
@@ -307,10 +335,52 @@ main(int argc, char **argv)
 	return erk_close(&e);
 }
 
+/* The lagged variables need their columns, and t as a column. */
+static void
+check_lags(void)
+{
+	int d;
+
+	for (d = 0; d < model.nvar; d++) {
+		if (!islag[d])
+			continue;
+		if (!erk_have(&par[vpar[d]]))
+			die("missing column %s, lagged in %s (a variable of the "
+			    "model)", par[vpar[d]].colname, model.name[d]);
+		if (par[p_lagt].col < 0)
+			die("%s needs the time: missing column %s",
+			    model.name[d], par[p_lagt].colname);
+	}
+}
+
+/*
+ * The lagged variables at this record, as erfit(1) computes them: in
+ * record order, before anything else is read, leaving out a record whose
+ * t or lagged columns are bad.
+ */
+static void
+lag_record(struct erk *e)
+{
+	double t, u[CHEB_MAXVAR];
+	int d;
+
+	t = erk_get(e, &par[p_lagt]);
+	for (d = 0; d < model.nvar; d++)
+		if (islag[d])
+			u[d] = erk_get(e, &par[vpar[d]]);
+	if (erk_failed(e))
+		t = NAN;
+	for (d = 0; d < model.nvar; d++)
+		if (islag[d])
+			lagval[d] = lagvar_next(&lagv[d], t, u[d]);
+}
+
 /* A model variable of the current record, derived when asked to be. */
 static double
 get_var(struct erk *e, int d)
 {
+	if (islag[d])
+		return lagval[d];
 	if (d == derive && !erk_have(&par[vpar[d]]))
 		return erk_velocity(e, &par[p_t], &par[p_x], window);
 	return erk_get(e, &par[vpar[d]]);
@@ -336,8 +406,9 @@ out_of_bounds(struct erk *e, const double *vars)
 		if (!(x >= model.lo[d] && x <= model.hi[d]))
 			break;
 	}
-	erk_fail(e, &par[vpar[d]], "outside the model's bounds [%g, %g]",
-	    model.lo[d], model.hi[d]);
+	erk_fail(e, &par[vpar[d]], "%s%soutside the model's bounds [%g, %g]",
+	    islag[d] ? model.name[d] : "", islag[d] ? " " : "", model.lo[d],
+	    model.hi[d]);
 	return 1;
 }
 
@@ -458,7 +529,8 @@ static void
 grid(struct erk *e)
 {
 	const char *names[CHEB_MAXVAR + 1];
-	char tname[CHEB_NAMESZ + 8], *item, *eq, *save = NULL;
+	char tname[CHEB_NAMESZ + 8], *item, *eq, *next;
+	size_t len;
 	double vars[CHEB_MAXVAR];
 	int i, j, d, cl;
 
@@ -466,8 +538,13 @@ grid(struct erk *e)
 		erk_usage("--grid needs a model of two or more variables");
 	for (d = 0; d < model.nvar; d++)
 		vars[d] = 0.5 * (model.lo[d] + model.hi[d]);
-	for (item = at_list ? strtok_r(at_list, ",", &save) : NULL; item;
-	    item = strtok_r(NULL, ",", &save)) {
+	for (item = at_list; item != NULL; item = next) {
+		/* NAME=X items, lag(u,100)=X one of them */
+		len = lagvar_item(item);
+		next = item[len] == ',' ? item + len + 1 : NULL;
+		item[len] = '\0';
+		if (len == 0)
+			continue;
 		if ((eq = strchr(item, '=')) == NULL)
 			erk_usage("--at: NAME=X, not '%s'", item);
 		*eq = '\0';

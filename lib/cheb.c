@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "cheb.h"
+#include "lagvar.h"
 #include "linalg.h"
 #include "num.h"
 #include "util.h"
@@ -297,6 +298,8 @@ fmt_put(FILE *f, const char *sep, double x)
 static void
 put_header(FILE *f, const struct cheb_model *m, const char *kind)
 {
+	struct lagvar lv;
+	char why[160];
 	int d;
 
 	fprintf(f, "# erfit %s 1\n# target %s\n# variables", kind, m->target);
@@ -323,6 +326,14 @@ put_header(FILE *f, const struct cheb_model *m, const char *kind)
 	if (m->derived[0])
 		fprintf(f, "# derived %s %s %s %d\n", m->derived, m->dt, m->dx,
 		    m->dwindow);
+	for (d = 0; d < m->nvar; d++)	/* for people: read from the names */
+		if (lagvar_parse(m->name[d], 0, &lv, why, sizeof(why)) == 1) {
+			num_format(lv.rate, why);
+			fprintf(f, "# lag %s: du_f/dt = -%s (u_f - %s) along "
+			    "t, first-order hold (exact), from the first "
+			    "record's %s and again where t does not "
+			    "increase\n", m->name[d], why, lv.col, lv.col);
+		}
 	fmt_put(f, "# records ", m->nrec);
 	fmt_put(f, "\n# clamped ", m->nclamped);
 	fmt_put(f, "\n# target_range ", m->tlo);
@@ -488,6 +499,8 @@ header_line(struct lines *l, struct cheb_model *m, unsigned *seen,
 	int d, n = l->ntok - 2, i, j;
 	unsigned bit;
 	double x, *xp;
+	struct lagvar lv;
+	char why[160];
 
 	if (l->ntok < 2)
 		return 0;
@@ -510,6 +523,9 @@ header_line(struct lines *l, struct cheb_model *m, unsigned *seen,
 			if (strcmp(l->tok[2 + d], "-") == 0)
 				return lerr(err, esz, l, "variables: '-' is "
 				    "not a name (it means none)");
+			if (lagvar_parse(l->tok[2 + d], 0, &lv, why,
+			    sizeof(why)) < 0)
+				return lerr(err, esz, l, "variables: %s", why);
 			for (j = 0; j < d; j++)
 				if (strcmp(l->tok[2 + d], m->name[j]) == 0)
 					return lerr(err, esz, l, "variables: %s "
