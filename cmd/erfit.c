@@ -808,24 +808,27 @@ write_model(const struct cheb_sums *s)
 static int
 choose_rate(const struct cheb_sums *s)
 {
-	char err[512], a[NUM_BUFSZ], b[NUM_BUFSZ];
+	char err[MAXRATE][512], a[NUM_BUFSZ], b[NUM_BUFSZ];
 	double ecv, etr, cond, least = NAN;
 	int r, best = -1;
 
 	for (r = 0; r < nrates; r++) {
-		num_format(rates[r], a);
-		if (cheb_cv(&s[r], degs[0], ridge, &ecv, &etr, &cond, err,
-		    sizeof(err)) != 0) {
-			warnx("%s: rate %s: %s", names[cvvar], a, err);
-			continue;
-		}
-		if (!isnan(ecv) && (best < 0 || ecv < least)) {
+		err[r][0] = '\0';
+		if (cheb_cv(&s[r], degs[0], ridge, &ecv, &etr, &cond, err[r],
+		    sizeof(err[r])) == 0 && !isnan(ecv) && (best < 0 ||
+		    ecv < least)) {
 			best = r;
 			least = ecv;
 		}
 	}
 	if (best < 0)
-		die("%s: no rate gives a fit", names[cvvar]);
+		die("%s: no rate gives a fit (%d folds of --cv-block records): "
+		    "%s", names[cvvar], LAG_CV_FOLDS, err[0]);
+	for (r = 0; r < nrates; r++)
+		if (err[r][0] != '\0') {
+			num_format(rates[r], a);
+			warnx("%s: rate %s: %s", names[cvvar], a, err[r]);
+		}
 	num_format(rates[best], a);
 	num_format(least, b);
 	warnx("%s: rate %s 1/s chosen by %d-fold cross-validation (e_cv %s)",
