@@ -681,7 +681,7 @@ static const struct option hopts[] = {
 	{ NULL, 0, NULL, 0 }
 };
 
-static int hkind = HYS_SPENCER, horder = 1, hstarts = 3, hmaxiter = 100;
+static int hkind = HYS_SPENCER, horder = 1, hstarts = 1, hmaxiter = 100;
 static int hthreads = 2, hwindow = 1;
 static double hlag = NAN, hhmax;	/* hlag: NAN fit or none by rule */
 static const char *hcontrol, *hout, *hfix, *hstart, *hbound;
@@ -712,7 +712,8 @@ static const struct erk_spec hspec = {
 	"\n"
 	"  --start LIST          NAME=VALUE,...: starting values\n"
 	"  --bound LIST          NAME=LO:HI,...: bounds\n"
-	"  --starts N            starts tried (1 to 3; default 3)\n"
+	"  --starts N            the best N starting points run on (1 to 3;\n"
+	"                        default 1)\n"
 	"  --maxiter N           iterations at most (default 100)\n"
 	"  --threads N           threads (default 2)\n"
 	"  --hmax S              longest RK4 sub-step (s; default: from the "

@@ -924,7 +924,7 @@ hys_fit_defaults(struct hys_fit *F, int kind, int order,
 	F->m.eta = INFINITY;
 	F->normalise = 1;
 	F->maxiter = 100;
-	F->starts = 3;
+	F->starts = 1;
 	F->tol = 1e-6;
 	F->threads = 2;
 	for (i = 0; i < d->n; i++) {
