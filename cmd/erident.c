@@ -841,6 +841,7 @@ hys_items(struct hys_fit *F, const char *list, int what)
 			F->hi[j][k] = b;
 		} else {
 			F->m.p[j][k] = a;
+			F->given[j][k] = 1;
 			if (what == 'f')
 				F->free[j][k] = 0;
 		}

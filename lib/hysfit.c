@@ -611,20 +611,20 @@ linear_start(const struct hys_data *d, const struct hys_fit *F, double Ag,
 		m->p[HP_GAMMA][k] *= ratio;
 	}
 	for (k = 0; k < 3; k++) {
-		if (F->free[HP_ALPHA][k]) {
+		if (F->free[HP_ALPHA][k] && !F->given[HP_ALPHA][k]) {
 			col[nc][0] = HP_ALPHA;
 			col[nc++][1] = k;
 		}
-		if (F->free[HP_C0][k]) {
+		if (F->free[HP_C0][k] && !F->given[HP_C0][k]) {
 			col[nc][0] = HP_C0;
 			col[nc++][1] = k;
 		}
 	}
-	if (F->free[kj][0]) {
+	if (F->free[kj][0] && !F->given[kj][0]) {
 		col[nc][0] = kj;
 		col[nc++][1] = 0;
 	}
-	if (F->free[HP_F0][0]) {
+	if (F->free[HP_F0][0] && !F->given[HP_F0][0]) {
 		col[nc][0] = HP_F0;
 		col[nc++][1] = 0;
 	}
@@ -654,7 +654,7 @@ linear_start(const struct hys_data *d, const struct hys_fit *F, double Ag,
 		for (j = 0; j < HYS_NP; j++)
 			for (k = 0; k < 3; k++) {
 				up = k == 0 ? 1 : k == 1 ? u : u * u;
-				if (F->free[j][k])
+				if (F->free[j][k] && !F->given[j][k])
 					continue;
 				if (j == HP_ALPHA)
 					fx += m->p[j][k] * up * z[i];
@@ -695,7 +695,7 @@ linear_start(const struct hys_data *d, const struct hys_fit *F, double Ag,
 		for (i = 0; i < d->n; i++)
 			vmax = fmax(vmax, fabs(d->v[i]));
 		for (k = 0; k < 3; k++)
-			if (F->free[HP_C1][k])
+			if (F->free[HP_C1][k] && !F->given[HP_C1][k])
 				m->p[HP_C1][k] = m->p[HP_C0][k] +
 				    m->p[HP_ALPHA][k] / (0.1 * vmax);
 	}
@@ -769,8 +769,8 @@ hys_fit_run(const struct hys_data *d, struct hys_fit *F, char *err,
 	nstart = F->starts < 1 ? 1 : F->starts > 3 ? 3 : F->starts;
 	for (g = 0; g < NGRID; g++) {
 		gm[g] = m0;
-		gssr[g] = linear_start(d, F, m0.p[HP_A][0] * pow(5, (g - 3) / 2.0),
-		    &gm[g]);
+		gssr[g] = linear_start(d, F, F->given[HP_A][0] ? m0.p[HP_A][0] :
+		    m0.p[HP_A][0] * pow(5, (g - 3) / 2.0), &gm[g]);
 		gord[g] = g;
 	}
 	for (g = 1; g < NGRID; g++)
@@ -863,60 +863,12 @@ out:
 	return rc;
 }
 
-/*
- * Starting values: the model's limit far from the velocity's zeros, where
- * z = sgn of the velocity, f = alpha(u) sgn(v) + c0(u) v + k x + f0, fitted
- * by linear least squares (every records' stride-th record).
- */
-static int
-bingham_start(const struct hys_data *d, int order, double *coef, char *err,
-    size_t esz)
-{
-	size_t stride = d->n / 20000 + 1, m = 0, i, ncol = 2 * (size_t)order + 4;
-	double *a, *y, work[3 * 16], rc, uk;
-	size_t r, k;
-
-	a = malloc((d->n / stride + 1) * ncol * sizeof *a);
-	y = malloc((d->n / stride + 1) * sizeof *y);
-	if (a == NULL || y == NULL) {
-		free(a);
-		free(y);
-		snprintf(err, esz, "out of memory");
-		return -1;
-	}
-	for (i = 0; i < d->n; i += stride)
-		m++;
-	for (r = 0, i = 0; i < d->n; i += stride, r++) {
-		double sv = d->v[i] > 0 ? 1 : d->v[i] < 0 ? -1 : 0;
-
-		uk = 1;
-		for (k = 0; k <= (size_t)order; k++) {
-			a[r * ncol + k] = sv * uk;
-			a[r * ncol + (size_t)order + 1 + k] = d->v[i] * uk;
-			uk *= d->u[i];
-		}
-		a[r * ncol + ncol - 2] = d->x[i];
-		a[r * ncol + ncol - 1] = 1;
-		y[r] = d->f[i];
-	}
-	k = m < ncol ? 1 : linalg_qr_lsq(a, m, ncol, y, coef, NULL, &rc, work);
-	free(a);
-	free(y);
-	if (k != 0) {
-		/* the control is one value (or too few records): no slope */
-		memset(coef, 0, ncol * sizeof *coef);
-		return 1;
-	}
-	return 0;
-}
-
 int
 hys_fit_defaults(struct hys_fit *F, int kind, int order,
     const struct hys_data *d, char *err, size_t esz)
 {
-	double coef[16], vmax = 0, xmax = 0, fpk = 0, umin = HUGE_VAL,
-	    umax = -HUGE_VAL;
-	int j, k, varies = 0, lin;
+	double vmax = 0, xmax = 0, fpk = 0, umin = HUGE_VAL, umax = -HUGE_VAL;
+	int j, k, varies = 0;
 	size_t i;
 
 	memset(F, 0, sizeof *F);
@@ -942,45 +894,33 @@ hys_fit_defaults(struct hys_fit *F, int kind, int order,
 	}
 	if (umax == umin)
 		order = 0;
-	lin = bingham_start(d, order, coef, err, esz);
-	if (lin < 0)
-		return -1;
 	for (j = 0; j < HYS_NP; j++)
 		for (k = 0; k < 3; k++) {
 			F->lo[j][k] = -HUGE_VAL;
 			F->hi[j][k] = HUGE_VAL;
 		}
+	/* placeholders: hys_fit_run starts from a grid of A with these
+	 * found by least squares (linear_start) */
 	for (k = 0; k <= order; k++) {
 		F->free[HP_ALPHA][k] = F->free[HP_C0][k] = 1;
-		F->m.p[HP_ALPHA][k] = coef[k];
-		F->m.p[HP_C0][k] = coef[order + 1 + k];
 		if (kind == HYS_SPENCER)
 			F->free[HP_C1][k] = 1;
 	}
-	if (lin == 1 || !(F->m.p[HP_ALPHA][0] > 0)) {
-		F->m.p[HP_ALPHA][0] = 0.5 * fpk;
-		F->m.p[HP_C0][0] = 0.5 * fpk / vmax;
-	}
-	if (!(F->m.p[HP_C0][0] > 0))
-		F->m.p[HP_C0][0] = 0.1 * fpk / vmax;
+	F->m.p[HP_ALPHA][0] = 0.5 * fpk;
+	F->m.p[HP_C0][0] = 0.5 * fpk / vmax;
 	F->lo[HP_ALPHA][0] = 0;
 	F->lo[HP_C0][0] = 0;
 	F->free[HP_F0][0] = 1;
-	F->m.p[HP_F0][0] = lin == 0 ? coef[2 * order + 3] : 0;
 	if (kind == HYS_SPENCER) {
 		/* c1 sets the velocity alpha / c1 below which the force rolls
-		 * off; start it at a tenth of the largest velocity */
+		 * off: a tenth of the largest velocity */
 		F->m.p[HP_C1][0] = F->m.p[HP_C0][0] + F->m.p[HP_ALPHA][0] /
 		    (0.1 * vmax);
 		F->lo[HP_C1][0] = 1e-9 * F->m.p[HP_C1][0];
 		F->free[HP_K0][0] = F->free[HP_K1][0] = 1;
-		F->m.p[HP_K0][0] = 0;
 		F->lo[HP_K0][0] = 0;
-		F->m.p[HP_K1][0] = lin == 0 ? coef[2 * order + 2] : 0;
-	} else {
+	} else
 		F->free[HP_K0][0] = 1;
-		F->m.p[HP_K0][0] = lin == 0 ? coef[2 * order + 2] : 0;
-	}
 	/* z normalised (gamma + beta = A, |z| <= 1): z rises over a stroke
 	 * of about 2 / A; start at a tenth of the largest stroke */
 	F->free[HP_A][0] = F->free[HP_BETA][0] = F->free[HP_N][0] = 1;

@@ -24,6 +24,8 @@ struct hys_fit {
 	struct hys_model m;		/* kind, starting and fixed values,
 					   hmax, eta; out: the fitted model */
 	unsigned char free[HYS_NP][3];	/* coefficients fitted */
+	unsigned char given[HYS_NP][3];	/* starting values given: kept at
+					   the start (A given: no grid) */
 	int fit_eta;			/* fit the lag rate too */
 	int normalise;			/* gamma = A - beta: |z| <= 1 */
 	double lo[HYS_NP][3], hi[HYS_NP][3];	/* bounds of the free ones */
@@ -58,8 +60,9 @@ int	hys_fit_run(const struct hys_data *, struct hys_fit *, char *err,
  * let depend on the control (alpha, c0, and c1 for Spencer) polynomials of
  * degree order (0 when the control has one value), the rest constants;
  * z normalised; c0, alpha(0), k0 (Spencer), A >= 0, n in [1, 4]; the lag
- * rate fitted when the control changes inside a test (else no lag);
- * starting values from a least-squares fit of the limit z = sgn(v).
+ * rate fitted when the control changes inside a test (else no lag).
+ * hys_fit_run finds its own starting values (a grid of A, the force's
+ * linear coefficients by least squares) but for those marked given.
  */
 int	hys_fit_defaults(struct hys_fit *, int kind, int order,
 	    const struct hys_data *, char *err, size_t esz);
