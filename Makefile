@@ -19,7 +19,7 @@ LDLIBS  = -lm -lpthread
 # sanitizer build (make check runs both).
 B = obj
 
-PROGS  = erflow erdamp ertransient erfit erpredict erident
+PROGS  = erflow erdamp ertransient erfit erpredict erident ercontrol
 LIBSRC = $(filter-out lib/gen_%.c,$(wildcard lib/*.c))
 LIBOBJ = $(LIBSRC:lib/%.c=$(B)/lib/%.o)
 UNITSRC = $(wildcard tests/unit/test_*.c)

@@ -1,0 +1,193 @@
+/* Control laws: see control.h. */
+#include <math.h>
+#include <string.h>
+
+#include "care.h"
+#include "control.h"
+
+const char *const ctl_law_names[CTL_NLAWS] = {
+	"none", "off", "on", "constant", "sweep", "clipped-optimal",
+	"lyapunov", "bang-bang", "max-energy", "mhf", "skyhook"
+};
+
+int
+ctl_law_byname(const char *s)
+{
+	int i;
+
+	for (i = 0; i < CTL_NLAWS; i++)
+		if (strcmp(s, ctl_law_names[i]) == 0)
+			return i;
+	return -1;
+}
+
+void
+ctl_init(struct ctl *c, int law, const struct st_sim *sim)
+{
+	int j;
+
+	memset(c, 0, sizeof(*c));
+	c->law = law;
+	c->n = sim->n;
+	c->m = sim->m;
+	for (j = 0; j < sim->m; j++) {
+		/* mhf's gain: the story's stiffness, K_ii - K_i,i+1 ... */
+		int a = sim->d[j].story - 1, n = sim->n;
+		double k = sim->s->K[a * n + a];
+
+		if (a + 1 < n)
+			k += sim->s->K[a * n + a + 1];
+		c->gain[j] = k;
+	}
+	c->csky = 0;
+}
+
+int
+ctl_lqr(struct ctl *c, const struct st_sim *sim, int k, double qa,
+    double qd, double qv, double r)
+{
+	int n = sim->n, m = sim->m, n2 = 2 * n, i, j, l;
+	static double A[4 * ST_MAXN * ST_MAXN], B[2 * ST_MAXN * ST_MAXD];
+	static double Ca[ST_MAXN * 2 * ST_MAXN], Da[ST_MAXN * ST_MAXD];
+	static double Q[4 * ST_MAXN * ST_MAXN], N[2 * ST_MAXN * ST_MAXD];
+	static double R[ST_MAXD * ST_MAXD], X[4 * ST_MAXN * ST_MAXN];
+
+	st_state_space(sim, A, B, Ca, Da);
+	for (i = 0; i < n2 * n2; i++)
+		Q[i] = 0;
+	for (i = 0; i < n2 * m; i++)
+		N[i] = 0;
+	for (i = 0; i < m * m; i++)
+		R[i] = 0;
+	for (i = 0; i < m; i++)
+		R[i * m + i] = r;
+	if (k >= 1 && k <= n && qa > 0) {
+		const double *ca = Ca + (k - 1) * n2, *da = Da + (k - 1) * m;
+
+		for (i = 0; i < n2; i++) {
+			for (j = 0; j < n2; j++)
+				Q[i * n2 + j] += qa * ca[i] * ca[j];
+			for (j = 0; j < m; j++)
+				N[i * m + j] += qa * ca[i] * da[j];
+		}
+		for (i = 0; i < m; i++)
+			for (j = 0; j < m; j++)
+				R[i * m + j] += qa * da[i] * da[j];
+	}
+	/* drifts: d_i = x_i - x_(i-1), and their velocities */
+	for (l = 0; l < n; l++) {
+		int off;
+
+		for (off = 0; off <= n; off += n) {
+			double q = off ? qv : qd;
+
+			if (q <= 0)
+				continue;
+			Q[(off + l) * n2 + off + l] += q;
+			if (l > 0) {
+				Q[(off + l - 1) * n2 + off + l - 1] += q;
+				Q[(off + l) * n2 + off + l - 1] -= q;
+				Q[(off + l - 1) * n2 + off + l] -= q;
+			}
+		}
+	}
+	if (care_solve(A, B, Q, R, N, (size_t)n2, (size_t)m, X, c->g,
+	    &c->resid) != 0)
+		return -1;
+	return 0;
+}
+
+int
+ctl_lyapunov(struct ctl *c, const struct st_sim *sim, double qx, double qv)
+{
+	int n = sim->n, m = sim->m, n2 = 2 * n, i;
+	static double A[4 * ST_MAXN * ST_MAXN], B[2 * ST_MAXN * ST_MAXD];
+	static double Q[4 * ST_MAXN * ST_MAXN], P[4 * ST_MAXN * ST_MAXN];
+
+	st_state_space(sim, A, B, NULL, NULL);
+	for (i = 0; i < n2 * n2; i++)
+		Q[i] = 0;
+	for (i = 0; i < n2; i++)
+		Q[i * n2 + i] = i < n ? qx : qv;
+	if (lyap_solve(A, Q, P, (size_t)n2, &c->resid) != 0)
+		return -1;
+	mat_mul(P, B, c->pb, (size_t)n2, (size_t)n2, (size_t)m);
+	return 0;
+}
+
+static double
+heaviside(double x, double vmax)
+{
+	return x > 0 ? vmax : 0;
+}
+
+void
+ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
+{
+	struct ctl *c = ctx;
+	int n = sim->n, m = sim->m, j, i;
+
+	for (j = 0; j < m; j++) {
+		const struct st_damper *d = &sim->d[j];
+		int a = d->story - 1;
+		double f = sim->f[j], vmax = d->vmax, s, fc;
+
+		switch (c->law) {
+		case CTL_OFF:
+		case CTL_NONE:
+			cmd[j] = 0;
+			break;
+		case CTL_ON:
+			cmd[j] = vmax;
+			break;
+		case CTL_CONSTANT:
+			cmd[j] = c->v;
+			break;
+		case CTL_CLIPPED:
+			for (fc = 0, i = 0; i < n; i++)
+				fc -= c->g[j * 2 * n + i] * sim->x[i] +
+				    c->g[j * 2 * n + n + i] * sim->v[i];
+			c->fc[j] = fc;
+			cmd[j] = heaviside((fc - f) * f, vmax);
+			if (cmd[j] > 0 && !((fc - f) * f > 0))
+				c->nviol++;
+			break;
+		case CTL_LYAPUNOV:
+			for (s = 0, i = 0; i < n; i++)
+				s += sim->x[i] * c->pb[i * m + j] +
+				    sim->v[i] * c->pb[(n + i) * m + j];
+			cmd[j] = heaviside(-s * f, vmax);
+			break;
+		case CTL_BANGBANG:
+			/* -x'a^T L_j f: L_j is -1 on floor a, +1 below */
+			s = (sim->v[a] + sim->vg) - (a > 0 ? sim->v[a - 1] +
+			    sim->vg : sim->vg);
+			/* the ground's absolute velocity does not enter:
+			   floor 0 is not a degree of freedom */
+			if (a == 0)
+				s = sim->v[0] + sim->vg;
+			cmd[j] = heaviside(s * f, vmax);
+			break;
+		case CTL_MAXENERGY:
+			cmd[j] = heaviside(f * sim->ddr[a], vmax);
+			break;
+		case CTL_MHF:
+			/* the drift at its last local extremum: where the
+			   drift velocity changed sign */
+			if (sim->nlaw == 0 || (c->pdd[j] > 0) !=
+			    (sim->ddr[a] > 0))
+				c->ext[j] = sim->dr[a];
+			c->pdd[j] = sim->ddr[a];
+			cmd[j] = heaviside(c->gain[j] * fabs(c->ext[j]) -
+			    fabs(f), vmax);
+			break;
+		case CTL_SKYHOOK:
+			fc = c->csky * (sim->v[a] + sim->vg);
+			c->fc[j] = fc;
+			cmd[j] = heaviside((fc - f) * f, vmax);
+			break;
+		default:
+			cmd[j] = 0;
+		}
+	}
+}
