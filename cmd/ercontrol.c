@@ -103,7 +103,7 @@ static const char options_help[] =
 "  --lqr-acc K, --lqr-qa Q, --lqr-qd Q, --lqr-qv Q, --lqr-r R\n"
 "                        clipped-optimal's LQR weights: floor K's\n"
 "                        absolute acceleration (default the top, weight\n"
-"                        1), drifts, drift velocities, force (1e-8)\n"
+"                        1), drifts, drift velocities, force (1e-12)\n"
 "  --lyap-qx Q, --lyap-qv Q  lyapunov's Q (default 1, 1)\n"
 "  --mhf-gain G          mhf: g, N/m (default the story's stiffness)\n"
 "  --c-sky C             skyhook: the sky damper, N s/m\n"
@@ -125,7 +125,7 @@ static double tscale = 1, hstep, tsample;
 static const char *objective = "drift";
 static long nsweep = 21;
 static int lqr_acc;
-static double lqr_qa = 1, lqr_qd, lqr_qv, lqr_r = 1e-8;
+static double lqr_qa = 1, lqr_qd, lqr_qv, lqr_r = 1e-12;
 static double lyap_qx = 1, lyap_qv = 1, mhf_gain = NAN, csky = NAN;
 static int generate;
 static uint64_t seed = 1;

@@ -213,9 +213,8 @@ symmetrise(double *x, size_t n)
  *	Q_{k+1} = (c Q_k + A_k^-T Q_k A_k^-1 / c) / 2,
  * A_k -> -I and Q_k -> 2 P (Roberts 1971), c the determinant scaling.
  */
-int
-lyap_solve(const double *a, const double *q, double *p, size_t n,
-    double *resid)
+static int
+lyap_sign(const double *a, const double *q, double *p, size_t n)
 {
 	size_t nn = n * n, i, it;
 	double *ak = xmalloc(nn * sizeof(*ak)), *ai = xmalloc(nn * sizeof(*ai));
@@ -256,11 +255,6 @@ lyap_solve(const double *a, const double *q, double *p, size_t n,
 		p[i] = 0.5 * qk[i];
 	symmetrise(p, n);
 	rc = 0;
-	if (resid) {
-		lyap_resid(a, p, q, t, n);
-		nrm = mat_norm_f(q, n, n);
-		*resid = mat_norm_f(t, n, n) / (nrm > 0 ? nrm : 1);
-	}
 out:
 	free(ak);
 	free(ai);
@@ -268,6 +262,50 @@ out:
 	free(t);
 	free(t2);
 	free(u);
+	return rc;
+}
+
+/* the sign function's solution, then refinement steps on the residual
+ * (A^T D + D A = -(A^T P + P A + Q)) while it falls */
+int
+lyap_solve(const double *a, const double *q, double *p, size_t n,
+    double *resid)
+{
+	size_t nn = n * n, i, it;
+	double *r = xmalloc(nn * sizeof(*r)), *dp = xmalloc(nn * sizeof(*dp));
+	double *pn = xmalloc(nn * sizeof(*pn)), nq = mat_norm_f(q, n, n), rr,
+	    best;
+	int rc = -1;
+
+	if (nq == 0)
+		nq = 1;
+	if (lyap_sign(a, q, p, n) != 0)
+		goto out;
+	lyap_resid(a, p, q, r, n);
+	best = mat_norm_f(r, n, n) / nq;
+	for (it = 0; it < 3 && best > 1e-15; it++) {
+		if (lyap_sign(a, r, dp, n) != 0)
+			break;
+		for (i = 0; i < nn; i++)
+			pn[i] = p[i] + dp[i];
+		lyap_resid(a, pn, q, r, n);
+		rr = mat_norm_f(r, n, n) / nq;
+		if (!(rr < best)) {
+			lyap_resid(a, p, q, r, n);
+			break;
+		}
+		best = rr;
+		memcpy(p, pn, nn * sizeof(*p));
+	}
+	if (!isfinite(best))
+		goto out;
+	if (resid)
+		*resid = best;
+	rc = 0;
+out:
+	free(r);
+	free(dp);
+	free(pn);
 	return rc;
 }
 
