@@ -84,7 +84,8 @@ static const char options_help[] =
 "                        dyke1996, bouc-wen or spencer (alpha, c0, c1, k0,\n"
 "                        k1, f0, gamma, beta, A, n, each NAME or NAME_1,\n"
 "                        NAME_2 for its u and u^2 terms), bingham\n"
-"                        (plates, thick, l, b, hi, ho, eta, alpha, beta),\n"
+"                        (plates, thick, l, b, hi, ho, eta, alpha, beta,\n"
+"                        v0: linear below |v| = v0, default 1 mm/s),\n"
 "                        cheb=FILE (an erfit model f(x, v, E)); and vmax,\n"
 "                        lag (the rate eta, 1/s); repeatable\n"
 "  --control LAW         none, off, on, constant=V, sweep, clipped-optimal,\n"
@@ -342,6 +343,8 @@ parse_damper(const char *arg)
 				d->alpha = x;
 			else if (strcmp(p, "beta") == 0)
 				d->beta = x;
+			else if (strcmp(p, "v0") == 0 && x > 0)
+				d->v0 = x;
 			else
 				erk_usage("--damper: bingham has no key '%s'",
 				    p);

@@ -274,10 +274,21 @@ st_damper_force(const struct st_damper *d, const double *s, double x,
 	case SD_BINGHAM:
 		dev = d->dev;
 		dev.tau_y = damper_tau_y_power(d->alpha, d->beta, u);
-		k = damper_split(&dev, v, &st);
-		if (k == DAMPER_STATIC)
-			return 0;
-		return k == DAMPER_OK ? st.f : NAN;
+		/* a yield stress of a lagged field decaying to 0 can be
+		   1e-40 Pa, where damper_split's root does not converge:
+		   below 1e-9 Pa it is no yield stress at all */
+		if (dev.tau_y < 1e-9)
+			dev.tau_y = 0;
+		{
+			double v0 = d->v0 > 0 ? d->v0 : 1e-3;
+
+			if (fabs(v) >= v0) {
+				k = damper_split(&dev, v, &st);
+				return k == DAMPER_OK ? st.f : NAN;
+			}
+			k = damper_split(&dev, v0, &st);
+			return k == DAMPER_OK ? st.f * v / v0 : NAN;
+		}
 	case SD_CHEB:
 		for (k = 0; k < d->cheb->nvar; k++)
 			vars[k] = 0;
@@ -515,9 +526,31 @@ damper_rate(const struct st_sim *sim)
 		struct hys_par q;
 		double u;
 
+		u = fmax(sim->uf[j], sim->cmd[j]);
+		if (d->kind == SD_BINGHAM || d->kind == SD_CHEB) {
+			/* the damping rate of the tangent slope at this drift
+			   velocity (or the regularised one near 0) over the
+			   floors' masses */
+			int a = d->story - 1, n = sim->n, out = 0;
+			double ds[ST_NDS], v = sim->ddr[a], dv, c;
+
+			dv = d->kind == SD_BINGHAM ? (d->v0 > 0 ? d->v0 : 1e-3) :
+			    1e-3 * (d->cheb->hi[d->cv] - d->cheb->lo[d->cv]);
+			/* Bingham: the regularised slope at full field, the
+			   stiffest the device can be anywhere */
+			if (d->kind == SD_BINGHAM) {
+				v = 0;
+				u = d->vmax;
+			}
+			c = fabs(st_damper_force(d, NULL, sim->dr[a], v + dv, u,
+			    ds, &out) - st_damper_force(d, NULL, sim->dr[a], v -
+			    dv, u, ds, &out)) / (2 * dv);
+			rate = fmax(rate, c * (sim->minv[a * n + a] + (a > 0 ?
+			    sim->minv[(a - 1) * n + a - 1] : 0)));
+			continue;
+		}
 		if (d->kind != SD_HYS)
 			continue;
-		u = fmax(sim->uf[j], sim->cmd[j]);
 		hys_at(&d->hys, u, &q);
 		rate = fmax(rate, hys_max_rate(d->hys.kind, &q,
 		    sim->z + 2 * sim->n + ST_NDS * j, 2 * fabs(sim->ddr[d->story

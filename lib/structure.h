@@ -64,6 +64,9 @@ struct st_damper {
 	struct hys_model hys;	/* SD_HYS: parameters of the lagged command */
 	struct damper dev;	/* SD_BINGHAM: the device, with */
 	double alpha, beta;	/* tau_y = alpha |u|^beta, u in kV/mm */
+	double v0;		/* below |v| = v0 the force is f(v0) v / v0
+				   (the plug's sticking, regularised); 0:
+				   1 mm/s */
 	const struct cheb_model *cheb;	/* SD_CHEB: f(x, v, E) */
 	int cx, cv, ce;		/* its variables that are the drift, drift
 				   velocity and the field (-1: none) */
