@@ -447,7 +447,7 @@ opt(int c, const char *arg)
 		objective = arg;
 		return 0;
 	case OPT_SWEEP:
-		nsweep = erk_parse_option_count("--sweep", arg, 2, 100000);
+		nsweep = erk_parse_option_count("--sweep", arg, 2, 10000);
 		return 0;
 	case OPT_LQR_ACC:
 		lqr_acc = (int)erk_parse_option_count("--lqr-acc", arg, 0,
@@ -989,25 +989,28 @@ gauss(uint64_t *s)
  * The filter is integrated by RK4 at 10 sub-steps of the record step with
  * the noise held over each step.
  */
-static void
-run_generate(struct erk *e)
+/* the filter's output along the record, before scaling: twice the same
+ * seeded sequence, once for the peak and once to write it */
+static double
+kt_pass(struct erk *e, double peak)
 {
-	static const char *const cols[] = { "t", "ag" };
 	uint64_t s = seed;
 	long n = (long)floor(gen_dur * gen_rate + 0.5) + 1, i, l;
-	double dt = 1 / gen_rate, y = 0, yd = 0, peak = 0, *a;
+	double dt = 1 / gen_rate, y = 0, yd = 0, a, top = 0;
 	double w2 = kt_wg * kt_wg, c2 = 2 * kt_zg * kt_wg, hs = dt / 10;
 
-	if (n > 100000000L)
-		erk_usage("--duration times --rate: too many records");
-	a = xmalloc((size_t)n * sizeof(*a));
 	for (i = 0; i < n; i++) {
 		double t = (double)i * dt, env, w;
 
 		env = t < 2 ? (t / 2) * (t / 2) : t < 0.4 * gen_dur ? 1 :
 		    exp(-0.5 * (t - 0.4 * gen_dur) / (0.1 * gen_dur + 1e-9));
-		a[i] = env * -(c2 * yd + w2 * y);
-		peak = fmax(peak, fabs(a[i]));
+		a = env * -(c2 * yd + w2 * y);
+		top = fmax(top, fabs(a));
+		if (e) {
+			erk_num(e, 0, t);
+			erk_num(e, 1, peak > 0 ? a * kt_pga / peak : 0);
+			erk_row(e);
+		}
 		w = gauss(&s) / sqrt(dt);
 		for (l = 0; l < 10; l++) {
 			double k1y = yd, k1v = -w - c2 * yd - w2 * y;
@@ -1022,14 +1025,32 @@ run_generate(struct erk *e)
 			yd += hs / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
 		}
 	}
+	return top;
+}
+
+static void
+run_generate(struct erk *e)
+{
+	static const char *const cols[] = { "t", "ag" };
+	double peak;
+
+	if (!(gen_dur * gen_rate <= 1e8))
+		erk_usage("--duration times --rate: more than 1e8 records");
+	peak = kt_pass(NULL, 0);
 	erk_no_input(e);
 	erk_columns(e, cols, 2);
-	for (i = 0; i < n; i++) {
-		erk_num(e, 0, (double)i * dt);
-		erk_num(e, 1, peak > 0 ? a[i] * kt_pga / peak : 0);
-		erk_row(e);
-	}
-	free(a);
+	(void)kt_pass(e, peak);
+}
+
+static void
+failed(struct erk *e, const struct st_sim *s, const char *what, double t)
+{
+	if (s->failed == 2)
+		die("line %ld: %smore than 1e6 RK4 steps in one record step at "
+		    "t = %g (--step too short, or a damper too stiff)",
+		    erk_line(e), what, t / tscale);
+	die("line %ld: %sthe simulation blew up (not finite) at t = %g",
+	    erk_line(e), what, t / tscale);
 }
 
 int
@@ -1093,13 +1114,10 @@ main(int argc, char **argv)
 				rag[nr++] = ag;
 			} else {
 				if (run_step(r, t, ag) != 0)
-					die("line %ld: the simulation blew up "
-					    "(not finite) at t = %g", erk_line(&e),
-					    t / tscale);
+					failed(&e, &r->sim, "", t);
 				if (ref && run_step(ref, t, ag) != 0)
-					die("line %ld: the reference run blew "
-					    "up at t = %g", erk_line(&e),
-					    t / tscale);
+					failed(&e, &ref->sim, "the reference "
+					    "run: ", t);
 				if (!summary) {
 					values(r, q);
 					for (k = 0; k < nv; k++)

@@ -578,7 +578,7 @@ piece(struct st_sim *sim, double t1, double ta, double aga, double tb,
 	if (sim->adapt)
 		nsub = fmax(nsub, ceil(len * damper_rate(sim)));
 	if (!(nsub <= MAXSUB))
-		return -1;
+		return -2;
 	ns = nsub < 1 ? 1 : (long)nsub;
 	hs = len / (double)ns;
 	memset(out, 0, sizeof(out));
@@ -623,13 +623,14 @@ int
 st_sim_advance(struct st_sim *sim, double t, double ag)
 {
 	double ta = sim->t, aga = sim->ag, tn;
+	int r;
 
 	if (sim->failed)
 		return -1;
 	if (sim->ts <= 0) {
 		sample(sim);
-		if (piece(sim, t, ta, aga, t, ag) != 0)
-			sim->failed = 1;
+		if ((r = piece(sim, t, ta, aga, t, ag)) != 0)
+			sim->failed = r == -2 ? 2 : 1;
 	} else {
 		while (!sim->failed && sim->t < t) {
 			tn = sim->t0 + (double)sim->ksample * sim->ts;
@@ -644,8 +645,8 @@ st_sim_advance(struct st_sim *sim, double t, double ag)
 			}
 			if (tn > t - 1e-9 * sim->ts)
 				tn = t;
-			if (piece(sim, tn, ta, aga, t, ag) != 0)
-				sim->failed = 1;
+			if ((r = piece(sim, tn, ta, aga, t, ag)) != 0)
+				sim->failed = r == -2 ? 2 : 1;
 		}
 	}
 	sim->t = t;

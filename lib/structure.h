@@ -96,7 +96,7 @@ struct st_sim {
 	st_law *law;
 	void *lawctx;
 	/* the state */
-	int started, failed;
+	int started, failed;	/* 1 not finite, 2 too many steps */
 	double t, ag;		/* time and ground acceleration */
 	double t0;		/* of the first record */
 	long ksample;		/* sampling instants passed */
@@ -131,7 +131,8 @@ double	st_default_step(const struct structure *, const struct st_damper *,
 	    int m);
 /* at rest at the first record (t, ag) */
 void	st_sim_start(struct st_sim *, double t, double ag);
-/* on to the next record (t > sim->t); -1 when the state blew up */
+/* on to the next record (t > sim->t); -1 when the state blew up or a
+ * record step needed more than 1e6 RK4 steps (failed 1 or 2) */
 int	st_sim_advance(struct st_sim *, double t, double ag);
 /*
  * The state-space model of the bare structure with the damper forces as
