@@ -57,5 +57,9 @@ awk 'BEGIN { print "sample,E,rate,stress"
 		print "a," k / 2 "," 0.1 * 10 ^ (j / 5) "," 73.9 * (k / 2) ^ 1.27 + 0.2 * 0.1 * 10 ^ (j / 5)
 	print "a,1,x,1" }' >"$tmp/rheo"
 vg erident "$tmp/rheo" "$B/bin/erident" rheometer -k --by sample
+awk 'BEGIN { print "t,ag"; for (i = 0; i < 100; i++) print i / 500 "," sin(i / 5)
+	print "0.2,x" }' >"$tmp/quake"
+vg ercontrol "$tmp/quake" "$B/bin/ercontrol" -k --preset dyke1996 \
+    --control clipped-optimal --summary --reference off
 echo "valgrind ($(basename "$B")): $runs runs, $fails failed"
 [ $fails -eq 0 ]
