@@ -23,7 +23,7 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 # without the shared records; only the PNGs are checked here
 figs='fig-3.3 fig-3.7 fig-6.2 fig-6.25 fig-6.27 fig-6.33 fig-B.9'
 [ "${ERKIT_CHECK_ALL:-0}" = 1 ] && figs=$(sed -n 's/^FIGS = //p; s/^	fig-/fig-/p' "$top/scripts/report.mk" | tr -d '\\' | tr ' ' '\n' |
-	grep '^fig-' | grep -v mr-quake | sort -u)
+	grep '^fig-' | grep -v -e mr-quake -e ctl- | sort -u)
 pngs=$(for f in $figs; do printf ' %s/%s.png' "$tmp/r" "$f"; done)
 if ! (cd "$top" && make -s -j2 -f scripts/report.mk BIN="$bin" R="$tmp/r" \
 	SHARED="$tmp/none" $pngs >"$tmp/log" 2>&1); then

@@ -36,6 +36,9 @@ QUAKE  := $(wildcard $(SHARED)/mr-quake/quake-*A.csv)
 MRSINE := $(wildcard $(SHARED)/mr-sine/sine-*.csv)
 MRRHEO := $(wildcard $(SHARED)/mr-rheometer/flowcurves.csv)
 HAVE_SHARED := $(if $(and $(QUAKE),$(MRSINE)),yes)
+GM01   := $(wildcard $(SHARED)/ground-motion/elcentro-1940-ns-0.01s.csv)
+GM02   := $(wildcard $(SHARED)/ground-motion/elcentro-1940-ns-0.02s.csv)
+HAVE_GM := $(if $(and $(GM01),$(GM02)),yes)
 
 ERFLOW = $(BIN)/erflow
 ERDAMP = $(BIN)/erdamp
@@ -43,6 +46,7 @@ ERTRANSIENT = $(BIN)/ertransient
 ERFIT = $(BIN)/erfit
 ERPREDICT = $(BIN)/erpredict
 ERIDENT = $(BIN)/erident
+ERCONTROL = $(BIN)/ercontrol
 
 LIB = $(S)/figlib.sh
 PLOT = $(S)/plot.sh $(S)/style.gp
@@ -60,6 +64,9 @@ FIGS = fig-3.3 fig-3.4 fig-3.5 fig-3.7 fig-3.8 fig-6.1 fig-B.3 fig-B.4 \
 ifeq ($(HAVE_SHARED),yes)
 FIGS += fig-mr-quake
 endif
+ifeq ($(HAVE_GM),yes)
+FIGS += fig-ctl-dyke fig-ctl-peaks fig-ctl-loops fig-ctl-er
+endif
 
 PNGS = $(FIGS:%=$(R)/%.png)
 SVGS = $(FIGS:%=$(R)/%.svg)
@@ -72,6 +79,9 @@ TABLES = $(T)/fig-3.3.csv $(T)/fig-3.5.csv $(T)/fig-3.7.csv $(T)/fig-3.8.csv \
 	$(T)/pred-E3.2.csv $(T)/pred-E1.3.csv $(T)/fig-B.9.csv
 ifeq ($(HAVE_SHARED),yes)
 TABLES += $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
+endif
+ifeq ($(HAVE_GM),yes)
+TABLES += $(T)/ctl-dyke.csv $(T)/ctl-peaks.csv $(T)/ctl-er.csv
 endif
 
 ifeq ($(HAVE_GNUPLOT),yes)
@@ -119,6 +129,9 @@ $(call fig,fig-6.33) $(call fig,fig-6.34): $(T)/pred-E3.2.csv
 $(call fig,fig-6.35): $(T)/pred-E1.3.csv
 $(call fig,fig-B.9) $(call fig,fig-B.10): $(T)/fig-B.9.csv
 $(call fig,fig-mr-quake): $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
+$(call fig,fig-ctl-dyke) $(call fig,fig-ctl-loops): $(T)/ctl-dyke.csv
+$(call fig,fig-ctl-peaks): $(T)/ctl-peaks.csv
+$(call fig,fig-ctl-er): $(T)/ctl-er.csv
 
 # ---- tables: one pipeline each (scripts/fig-*.sh) -------------------------
 # run a table script: $(call table,SCRIPT,ARGS)
@@ -153,6 +166,12 @@ $(T)/pred-E1.3.csv: $(S)/fig-6.32.sh $(LIB) $(M)/large-no1.3.model $(DATA)/large
 	$(call table,fig-6.32.sh,$(M)/large-no1.3.model $(DATA)/large-E1.3-random.csv)
 $(T)/pred-quake-%A.csv: $(S)/fig-6.32.sh $(LIB) $(M)/mr-sine.model $(SHARED)/mr-quake/quake-%A.csv $(ERPREDICT)
 	$(call table,fig-6.32.sh,$(M)/mr-sine.model $(SHARED)/mr-quake/quake-$*A.csv 20 30 4)
+$(T)/ctl-dyke.csv: $(S)/fig-ctl-dyke.sh $(LIB) $(GM01) $(ERCONTROL)
+	$(call table,fig-ctl-dyke.sh,$(GM01) none off on clipped-optimal)
+$(T)/ctl-peaks.csv: $(S)/fig-ctl-peaks.sh $(LIB) $(GM01) $(ERCONTROL)
+	$(call table,fig-ctl-peaks.sh,$(GM01))
+$(T)/ctl-er.csv: $(S)/fig-ctl-er.sh $(LIB) $(GM02) $(ERCONTROL)
+	$(call table,fig-ctl-er.sh,$(GM02))
 $(T)/fig-B.9.csv: $(S)/fig-B.9.sh $(LIB) $(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv $(ERIDENT)
 	$(call table,fig-B.9.sh,$(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv)
 
