@@ -89,8 +89,9 @@ static const char options_help[] =
 "                        cheb=FILE (an erfit model f(x, v, E)); and vmax,\n"
 "                        lag (the rate eta, 1/s); repeatable\n"
 "  --control LAW         none, off, on, constant=V, sweep, clipped-optimal,\n"
-"                        lyapunov, bang-bang, max-energy, mhf, skyhook\n"
-"                        (default off)\n"
+"                        lyapunov, bang-bang, max-energy, mhf, skyhook,\n"
+"                        inverse=FILE (an erfit inverse model, with the\n"
+"                        LQR's wanted force) (default off)\n"
 "  --reference LAW       --summary: the same run under LAW beside it\n"
 "  --summary             one row per quantity: peak, t_peak, rms[, ratio]\n"
 "  --time-scale S        multiply the record's time by S\n"
@@ -121,6 +122,9 @@ static struct st_damper dampers[ST_MAXD];
 static struct cheb_model chebs[ST_MAXD];
 static int ndampers;
 static int law = CTL_OFF, reflaw = -1, summary;
+static const char *inv_path;
+static struct cheb_model invmodel;
+static int inv_loaded;
 static double law_v, ref_v;
 static double tscale = 1, hstep, tsample;
 static const char *objective = "drift";
@@ -202,12 +206,17 @@ parse_law(const char *name, const char *arg, double *v)
 			erk_usage("%s: constant=V needs V >= 0", name);
 		return CTL_CONSTANT;
 	}
-	if (strncmp(arg, "inverse=", 8) == 0)
-		erk_usage("%s: inverse=FILE is not implemented yet", name);
-	if ((l = ctl_law_byname(arg)) < 0 || l == CTL_CONSTANT)
+	if (strncmp(arg, "inverse=", 8) == 0) {
+		if (inv_path && strcmp(inv_path, arg + 8) != 0)
+			erk_usage("%s: one inverse model for the run", name);
+		inv_path = arg + 8;
+		return CTL_INVERSE;
+	}
+	if ((l = ctl_law_byname(arg)) < 0 || l == CTL_CONSTANT ||
+	    l == CTL_INVERSE)
 		erk_usage("%s: unknown law '%s' (none, off, on, constant=V, "
 		    "sweep, clipped-optimal, lyapunov, bang-bang, max-energy, "
-		    "mhf, skyhook)", name, arg);
+		    "mhf, skyhook, inverse=FILE)", name, arg);
 	return l;
 }
 
@@ -711,9 +720,23 @@ run_init(struct run *r, int l, double v)
 		die("the structure: %s", st_strerror(e));
 	ctl_init(&r->ctl, l, &r->sim);
 	r->ctl.v = v;
-	if (l == CTL_CLIPPED) {
+	if (l == CTL_INVERSE) {
+		const char *bad;
+
+		if (!inv_loaded) {
+			load_cheb(inv_path, &invmodel);
+			inv_loaded = 1;
+		}
+		if (invmodel.absvar < 0)
+			die("%s: not an inverse model E(x, v, |f|) (erfit "
+			    "--inverse)", inv_path);
+		if (ctl_inverse_model(&r->ctl, &invmodel, &bad) != 0)
+			die("%s: variable %s is none of x, v and the force",
+			    inv_path, bad);
+	}
+	if (l == CTL_CLIPPED || l == CTL_INVERSE) {
 		if (m == 0)
-			erk_usage("clipped-optimal needs a damper");
+			erk_usage("%s needs a damper", ctl_law_names[l]);
 		if (ctl_lqr(&r->ctl, &r->sim, lqr_acc ? lqr_acc : st.n,
 		    lqr_qa, lqr_qd, lqr_qv, lqr_r) != 0)
 			die("clipped-optimal: the Riccati equation has no "
@@ -898,9 +921,24 @@ write_summary(struct erk *e, struct run *r, struct run *ref)
 	if (ref)
 		erk_str(e, 4, "");
 	erk_row(e);
-	if (r->law == CTL_CLIPPED || r->law == CTL_LYAPUNOV) {
-		erk_str(e, 0, r->law == CTL_CLIPPED ? "care_residual" :
-		    "lyapunov_residual");
+	if (r->law == CTL_INVERSE) {
+		static const char *const cn[3] = { "inverse_wrong_way",
+			"inverse_at_0", "inverse_at_vmax" };
+
+		for (i = 0; i < 3; i++) {
+			erk_str(e, 0, cn[i]);
+			erk_count(e, 1, (double)r->ctl.nclamp[i]);
+			erk_str(e, 2, "");
+			erk_str(e, 3, "");
+			if (ref)
+				erk_str(e, 4, "");
+			erk_row(e);
+		}
+	}
+	if (r->law == CTL_CLIPPED || r->law == CTL_LYAPUNOV ||
+	    r->law == CTL_INVERSE) {
+		erk_str(e, 0, r->law == CTL_LYAPUNOV ? "lyapunov_residual" :
+		    "care_residual");
 		erk_num(e, 1, r->ctl.resid);
 		erk_str(e, 2, "");
 		erk_str(e, 3, "");

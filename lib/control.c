@@ -7,7 +7,7 @@
 
 const char *const ctl_law_names[CTL_NLAWS] = {
 	"none", "off", "on", "constant", "sweep", "clipped-optimal",
-	"lyapunov", "bang-bang", "max-energy", "mhf", "skyhook"
+	"lyapunov", "bang-bang", "max-energy", "mhf", "skyhook", "inverse"
 };
 
 int
@@ -115,6 +115,68 @@ ctl_lyapunov(struct ctl *c, const struct st_sim *sim, double qx, double qv)
 	return 0;
 }
 
+int
+ctl_inverse_model(struct ctl *c, const struct cheb_model *m, const char **bad)
+{
+	int k;
+
+	c->inv = m;
+	c->ix = c->iv = c->iff = -1;
+	for (k = 0; k < m->nvar; k++) {
+		if (k == m->absvar)
+			c->iff = k;
+		else if (strcmp(m->name[k], "x") == 0)
+			c->ix = k;
+		else if (strcmp(m->name[k], "v") == 0)
+			c->iv = k;
+		else {
+			*bad = m->name[k];
+			return -1;
+		}
+	}
+	if (c->iff < 0) {
+		*bad = m->target;
+		return -1;
+	}
+	return 0;
+}
+
+/* the inverse law's command for damper j at wanted force fc */
+static double
+inverse_cmd(struct ctl *c, const struct st_sim *sim, int j, double fc)
+{
+	const struct st_damper *d = &sim->d[j];
+	const double *s = sim->z + 2 * sim->n + ST_NDS * j;
+	double vars[CHEB_MAXVAR], ds[ST_NDS], dr, dd, f0, f1, e;
+	int a = d->story - 1, k, out = 0;
+
+	dr = sim->dr[a];
+	dd = sim->ddr[a];
+	if (!(fc * dd > 0)) {
+		c->nclamp[0]++;
+		return 0;
+	}
+	f0 = fabs(st_damper_force(d, s, dr, dd, 0, ds, &out));
+	f1 = fabs(st_damper_force(d, s, dr, dd, d->vmax, ds, &out));
+	if (fabs(fc) <= f0) {
+		c->nclamp[1]++;
+		return 0;
+	}
+	if (fabs(fc) >= f1) {
+		c->nclamp[2]++;
+		return d->vmax;
+	}
+	for (k = 0; k < c->inv->nvar; k++)
+		vars[k] = 0;
+	if (c->ix >= 0)
+		vars[c->ix] = dr;
+	if (c->iv >= 0)
+		vars[c->iv] = dd;
+	vars[c->iff] = fabs(fc);
+	e = cheb_eval(c->inv, vars, &out);
+	return e < 0 ? 0 : e > d->vmax ? d->vmax : e;
+}
+
 static double
 heaviside(double x, double vmax)
 {
@@ -180,6 +242,13 @@ ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
 			c->pdd[j] = sim->ddr[a];
 			cmd[j] = heaviside(c->gain[j] * fabs(c->ext[j]) -
 			    fabs(f), vmax);
+			break;
+		case CTL_INVERSE:
+			for (fc = 0, i = 0; i < n; i++)
+				fc -= c->g[j * 2 * n + i] * sim->x[i] +
+				    c->g[j * 2 * n + n + i] * sim->v[i];
+			c->fc[j] = fc;
+			cmd[j] = inverse_cmd(c, sim, j, fc);
 			break;
 		case CTL_SKYHOOK:
 			fc = c->csky * (sim->v[a] + sim->vg);

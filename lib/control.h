@@ -19,6 +19,13 @@
  *			last local extremum (Inaudi 1997)
  *  skyhook		fc = c_sky x'a of the floor above the damper,
  *			clipped as clipped-optimal
+ *  inverse		the LQR's wanted force fc turned into a field by an
+ *			erfit inverse model E(x, v, |f|) at the drift and
+ *			drift velocity (dissertation 5.3): 0 where fc d' <= 0
+ *			(a damper cannot push), 0 where the damper's own
+ *			model gives |fc| or more at 0, vmax where it gives
+ *			less than |fc| at vmax, else the model's E within
+ *			[0, vmax]
  */
 #ifndef ERKIT_CONTROL_H
 #define ERKIT_CONTROL_H
@@ -28,7 +35,7 @@
 enum ctl_law {
 	CTL_NONE, CTL_OFF, CTL_ON, CTL_CONSTANT, CTL_SWEEP, CTL_CLIPPED,
 	CTL_LYAPUNOV, CTL_BANGBANG, CTL_MAXENERGY, CTL_MHF, CTL_SKYHOOK,
-	CTL_NLAWS
+	CTL_INVERSE, CTL_NLAWS
 };
 
 extern const char *const ctl_law_names[CTL_NLAWS];
@@ -41,6 +48,11 @@ struct ctl {
 	double pb[2 * ST_MAXN * ST_MAXD];	/* P B, 2n x m (lyapunov) */
 	double gain[ST_MAXD];		/* mhf: g, N/m */
 	double csky;			/* skyhook: N s/m */
+	const struct cheb_model *inv;	/* inverse: E(x, v, |f|) */
+	int ix, iv, iff;		/* its variables (-1: none) */
+	long nclamp[3];			/* inverse: commands 0 because the
+					   force was the wrong way, at the
+					   forward model's limits */
 	double resid;			/* CARE or Lyapunov residual */
 	/* state */
 	double ext[ST_MAXD], pdd[ST_MAXD];	/* mhf: extremum, d' before */
@@ -64,6 +76,12 @@ int	ctl_lqr(struct ctl *, const struct st_sim *, int k, double qa,
 /* P of A^T P + P A = -Q, Q = blockdiag(qx I, qv I); returns 0 or -1 */
 int	ctl_lyapunov(struct ctl *, const struct st_sim *, double qx,
 	    double qv);
+/*
+ * The inverse law's model: its variables must be x, v and the |f| one;
+ * returns 0, or -1 naming the first other variable in *bad.
+ */
+int	ctl_inverse_model(struct ctl *, const struct cheb_model *,
+	    const char **bad);
 /* the command of each damper (an st_law) */
 void	ctl_command(void *ctx, const struct st_sim *, double *cmd);
 
