@@ -382,6 +382,9 @@ parse_damper(const char *arg)
 			    "alpha >= 0, beta > 0");
 	}
 	if (d->kind == SD_CHEB) {
+		if (d->cheb->absvar >= 0)
+			die("%s: an inverse model, not a forward model "
+			    "f(x, v, E)", arg);
 		for (k = 0; k < d->cheb->nvar; k++) {
 			const char *nm = d->cheb->name[k];
 
@@ -396,9 +399,6 @@ parse_damper(const char *arg)
 				die("%s: variable %s is none of x, v and the "
 				    "field (E, I, V or u)", arg, nm);
 		}
-		if (d->cheb->absvar >= 0)
-			die("%s: an inverse model, not a forward model "
-			    "f(x, v, E)", arg);
 		if (d->cv < 0)
 			die("%s: the model has no velocity v", arg);
 	}
