@@ -34,7 +34,8 @@ enum { OPT_PRESET = 512, OPT_MASS, OPT_STIFF, OPT_DAMPING, OPT_ZETA,
 	OPT_TSCALE, OPT_STEP, OPT_SAMPLE, OPT_OBJECTIVE, OPT_SWEEP,
 	OPT_LQR_ACC, OPT_LQR_QA, OPT_LQR_QD, OPT_LQR_QV, OPT_LQR_R,
 	OPT_LYAP_QX, OPT_LYAP_QV, OPT_MHF_GAIN, OPT_CSKY, OPT_GENERATE,
-	OPT_SEED, OPT_DURATION, OPT_RATE, OPT_KT_WG, OPT_KT_ZG, OPT_PGA };
+	OPT_SEED, OPT_DURATION, OPT_RATE, OPT_KT_WG, OPT_KT_ZG, OPT_PGA,
+	OPT_OBSERVER, OPT_KF_GAMMA };
 
 static const struct option longopts[] = {
 	{ "preset", required_argument, NULL, OPT_PRESET },
@@ -68,6 +69,8 @@ static const struct option longopts[] = {
 	{ "kt-wg", required_argument, NULL, OPT_KT_WG },
 	{ "kt-zg", required_argument, NULL, OPT_KT_ZG },
 	{ "pga", required_argument, NULL, OPT_PGA },
+	{ "observer", no_argument, NULL, OPT_OBSERVER },
+	{ "kf-gamma", required_argument, NULL, OPT_KF_GAMMA },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -106,6 +109,11 @@ static const char options_help[] =
 "                        clipped-optimal's LQR weights: floor K's\n"
 "                        absolute acceleration (default the top, weight\n"
 "                        1), drifts, drift velocities, force (1e-12)\n"
+"  --observer            clipped-optimal, inverse: the state from a Kalman\n"
+"                        filter on the floors' absolute accelerations and\n"
+"                        the damper forces, not the full state\n"
+"  --kf-gamma G          the filter's ground-motion to sensor noise\n"
+"                        intensity ratio (default 25)\n"
 "  --lyap-qx Q, --lyap-qv Q  lyapunov's Q (default 1, 1)\n"
 "  --mhf-gain G          mhf: g, N/m (default the story's stiffness)\n"
 "  --c-sky C             skyhook: the sky damper, N s/m\n"
@@ -131,6 +139,8 @@ static const char *objective = "drift";
 static long nsweep = 21;
 static int lqr_acc;
 static double lqr_qa = 1, lqr_qd, lqr_qv, lqr_r = 1e-12;
+static int observer;
+static double kf_gamma = 25;
 static double lyap_qx = 1, lyap_qv = 1, mhf_gain = NAN, csky = NAN;
 static int generate;
 static uint64_t seed = 1;
@@ -483,6 +493,12 @@ opt(int c, const char *arg)
 	case OPT_MHF_GAIN:
 		mhf_gain = positive("--mhf-gain", arg);
 		return 0;
+	case OPT_OBSERVER:
+		observer = 1;
+		return 0;
+	case OPT_KF_GAMMA:
+		kf_gamma = positive("--kf-gamma", arg);
+		return 0;
 	case OPT_CSKY:
 		csky = positive("--c-sky", arg);
 		return 0;
@@ -741,6 +757,9 @@ run_init(struct run *r, int l, double v)
 		    lqr_qa, lqr_qd, lqr_qv, lqr_r) != 0)
 			die("clipped-optimal: the Riccati equation has no "
 			    "stabilising solution for these weights");
+		if (observer && ctl_kalman(&r->ctl, &r->sim, kf_gamma) != 0)
+			die("--observer: the filter's Riccati equation has no "
+			    "stabilising solution");
 	}
 	if (l == CTL_LYAPUNOV && ctl_lyapunov(&r->ctl, &r->sim, lyap_qx,
 	    lyap_qv) != 0)
@@ -945,6 +964,15 @@ write_summary(struct erk *e, struct run *r, struct run *ref)
 		if (ref)
 			erk_str(e, 4, "");
 		erk_row(e);
+		if (r->ctl.observer) {
+			erk_str(e, 0, "kalman_residual");
+			erk_num(e, 1, r->ctl.kresid);
+			erk_str(e, 2, "");
+			erk_str(e, 3, "");
+			if (ref)
+				erk_str(e, 4, "");
+			erk_row(e);
+		}
 	}
 	for (i = 0; i < s->m; i++)
 		if (dampers[i].kind == SD_CHEB) {
@@ -1111,6 +1139,8 @@ main(int argc, char **argv)
 	build_structure();
 	if (law != CTL_NONE && ndampers == 0)
 		erk_usage("--control %s needs a --damper", ctl_law_names[law]);
+	if (observer && law != CTL_CLIPPED && law != CTL_INVERSE)
+		erk_usage("--observer goes with clipped-optimal and inverse");
 	if (reflaw >= 0 && !summary)
 		erk_usage("--reference goes with --summary");
 	if (reflaw != CTL_NONE && reflaw >= 0 && ndampers == 0)

@@ -177,6 +177,114 @@ inverse_cmd(struct ctl *c, const struct st_sim *sim, int j, double fc)
 	return e < 0 ? 0 : e > d->vmax ? d->vmax : e;
 }
 
+int
+ctl_kalman(struct ctl *c, const struct st_sim *sim, double gamma)
+{
+	int n = sim->n, m = sim->m, n2 = 2 * n, nb = m + n, i, j, k;
+	static double A[4 * ST_MAXN * ST_MAXN], B[2 * ST_MAXN * ST_MAXD];
+	static double Ca[ST_MAXN * 2 * ST_MAXN], Da[ST_MAXN * ST_MAXD];
+	static double At[4 * ST_MAXN * ST_MAXN], Ct[2 * ST_MAXN * ST_MAXN];
+	static double W[4 * ST_MAXN * ST_MAXN], Rv[ST_MAXN * ST_MAXN];
+	static double P[4 * ST_MAXN * ST_MAXN], G[ST_MAXN * 2 * ST_MAXN];
+
+	st_state_space(sim, A, B, Ca, Da);
+	mat_transpose(A, At, (size_t)n2, (size_t)n2);
+	mat_transpose(Ca, Ct, (size_t)n, (size_t)n2);
+	/* E gamma E^T: E = [0; -1] */
+	for (i = 0; i < n2 * n2; i++)
+		W[i] = 0;
+	for (i = n; i < n2; i++)
+		for (j = n; j < n2; j++)
+			W[i * n2 + j] = gamma;
+	for (i = 0; i < n * n; i++)
+		Rv[i] = 0;
+	for (i = 0; i < n; i++)
+		Rv[i * n + i] = 1;
+	if (care_solve(At, Ct, W, Rv, NULL, (size_t)n2, (size_t)n, P, G,
+	    &c->kresid) != 0)
+		return -1;
+	/* L = G^T (G = Rv^-1 Ca P) */
+	mat_transpose(G, c->lk, (size_t)n, (size_t)n2);
+	for (i = 0; i < n2; i++) {
+		for (j = 0; j < n2; j++) {
+			double sum = A[i * n2 + j];
+
+			for (k = 0; k < n; k++)
+				sum -= c->lk[i * n + k] * Ca[k * n2 + j];
+			c->ao[i * n2 + j] = sum;
+		}
+		for (j = 0; j < m; j++) {
+			double sum = B[i * m + j];
+
+			for (k = 0; k < n; k++)
+				sum -= c->lk[i * n + k] * Da[k * m + j];
+			c->bo[i * nb + j] = sum;
+		}
+		for (j = 0; j < n; j++)
+			c->bo[i * nb + m + j] = c->lk[i * n + j];
+	}
+	c->observer = 1;
+	c->T = 0;
+	c->tprev = NAN;
+	for (i = 0; i < n2; i++)
+		c->zh[i] = 0;
+	for (i = 0; i < nb; i++)
+		c->uy[i] = 0;
+	return 0;
+}
+
+/* the estimate from the last sampling instant to this one */
+static void
+observe(struct ctl *c, const struct st_sim *sim)
+{
+	int n = sim->n, m = sim->m, n2 = 2 * n, nb = m + n, na = n2 + nb, i, j;
+	double T = sim->t - c->tprev, zn[2 * ST_MAXN];
+	static double aug[(4 * ST_MAXN + ST_MAXD) * (4 * ST_MAXN + ST_MAXD)];
+	static double e[(4 * ST_MAXN + ST_MAXD) * (4 * ST_MAXN + ST_MAXD)];
+
+	if (sim->nlaw > 0 && T > 0) {
+		if (!(fabs(T - c->T) <= 1e-9 * T)) {
+			/* exp([[Ao, Bo], [0, 0]] T) = [[Phi, Gamma], [0, I]] */
+			for (i = 0; i < na * na; i++)
+				aug[i] = 0;
+			for (i = 0; i < n2; i++) {
+				for (j = 0; j < n2; j++)
+					aug[i * na + j] = c->ao[i * n2 + j] * T;
+				for (j = 0; j < nb; j++)
+					aug[i * na + n2 + j] = c->bo[i * nb + j] *
+					    T;
+			}
+			if (mat_expm(aug, e, (size_t)na) == 0) {
+				for (i = 0; i < n2; i++) {
+					for (j = 0; j < n2; j++)
+						c->phi[i * n2 + j] =
+						    e[i * na + j];
+					for (j = 0; j < nb; j++)
+						c->gam[i * nb + j] =
+						    e[i * na + n2 + j];
+				}
+				c->T = T;
+			}
+		}
+		for (i = 0; i < n2; i++) {
+			double sum = 0;
+
+			for (j = 0; j < n2; j++)
+				sum += c->phi[i * n2 + j] * c->zh[j];
+			for (j = 0; j < nb; j++)
+				sum += c->gam[i * nb + j] * c->uy[j];
+			zn[i] = sum;
+		}
+		for (i = 0; i < n2; i++)
+			c->zh[i] = zn[i];
+	}
+	for (j = 0; j < m; j++)
+		c->uy[j] = sim->f[j];
+	for (j = 0; j < n; j++)
+		c->uy[m + j] = sim->a[j];
+	c->tprev = sim->t;
+}
+
 static double
 heaviside(double x, double vmax)
 {
@@ -188,6 +296,13 @@ ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
 {
 	struct ctl *c = ctx;
 	int n = sim->n, m = sim->m, j, i;
+	const double *zx = sim->x, *zv = sim->v;
+
+	if (c->observer && (c->law == CTL_CLIPPED || c->law == CTL_INVERSE)) {
+		observe(c, sim);
+		zx = c->zh;
+		zv = c->zh + n;
+	}
 
 	for (j = 0; j < m; j++) {
 		const struct st_damper *d = &sim->d[j];
@@ -207,8 +322,8 @@ ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
 			break;
 		case CTL_CLIPPED:
 			for (fc = 0, i = 0; i < n; i++)
-				fc -= c->g[j * 2 * n + i] * sim->x[i] +
-				    c->g[j * 2 * n + n + i] * sim->v[i];
+				fc -= c->g[j * 2 * n + i] * zx[i] +
+				    c->g[j * 2 * n + n + i] * zv[i];
 			c->fc[j] = fc;
 			cmd[j] = heaviside((fc - f) * f, vmax);
 			if (cmd[j] > 0 && !((fc - f) * f > 0))
@@ -245,8 +360,8 @@ ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
 			break;
 		case CTL_INVERSE:
 			for (fc = 0, i = 0; i < n; i++)
-				fc -= c->g[j * 2 * n + i] * sim->x[i] +
-				    c->g[j * 2 * n + n + i] * sim->v[i];
+				fc -= c->g[j * 2 * n + i] * zx[i] +
+				    c->g[j * 2 * n + n + i] * zv[i];
 			c->fc[j] = fc;
 			cmd[j] = inverse_cmd(c, sim, j, fc);
 			break;

@@ -59,6 +59,18 @@ struct ctl {
 	double fc[ST_MAXD];		/* wanted forces at the last sample */
 	long nviol;			/* clipped: on where (fc - f) f <= 0
 					   (never, a check) */
+	/* the observer (ctl_kalman): z from the absolute accelerations of
+	   every floor and the damper forces */
+	int observer;
+	double lk[2 * ST_MAXN * ST_MAXN];	/* Kalman gain, 2n x n */
+	double ao[4 * ST_MAXN * ST_MAXN];	/* A - L Ca */
+	double bo[2 * ST_MAXN * (ST_MAXD + ST_MAXN)];	/* [B - L Da, L] */
+	double phi[4 * ST_MAXN * ST_MAXN];	/* over one interval T */
+	double gam[2 * ST_MAXN * (ST_MAXD + ST_MAXN)];
+	double T, tprev;
+	double zh[2 * ST_MAXN];		/* the estimate at this instant */
+	double uy[ST_MAXD + ST_MAXN];	/* f and a measured at the last */
+	double kresid;			/* the filter's Riccati residual */
 };
 
 /* a law by name, or -1 */
@@ -73,6 +85,15 @@ void	ctl_init(struct ctl *, int law, const struct st_sim *);
  */
 int	ctl_lqr(struct ctl *, const struct st_sim *, int k, double qa,
 	    double qd, double qv, double r);
+/*
+ * A steady-state Kalman filter for clipped-optimal (and inverse): the
+ * ground acceleration as process noise of intensity ratio gamma to the
+ * noise of each measured absolute acceleration,
+ *	A P + P A^T - P Ca^T Rv^-1 Ca P + E gamma E^T = 0, L = P Ca^T Rv^-1
+ * (Rv = I), z estimated by z^' = A z^ + B f + L (a - Ca z^ - Da f), exact
+ * over each sampling interval with f and a held.  Returns 0 or -1.
+ */
+int	ctl_kalman(struct ctl *, const struct st_sim *, double gamma);
 /* P of A^T P + P A = -Q, Q = blockdiag(qx I, qv I); returns 0 or -1 */
 int	ctl_lyapunov(struct ctl *, const struct st_sim *, double qx,
 	    double qv);

@@ -196,6 +196,54 @@ test_laws(void)
 	}
 }
 
+/* the observer: its estimate of x follows the true state (within 5 %: f
+ * and a are held over each 2 ms sample, a 0.3 rad step of the 23.6 Hz
+ * mode, so the estimate is not exact even without noise), and the
+ * clipped law acts on the estimate */
+static void
+test_observer(void)
+{
+	struct st_sim sim;
+	struct ctl c;
+	double err = 0, peak = 0, zh[6], xprev[3];
+	int i, k, bad = 0;
+
+	dyke();
+	CHECK(st_sim_init(&sim, &st, &dmp, 1, 0, 1, 0, ctl_command, &c) ==
+	    ST_OK);
+	ctl_init(&c, CTL_CLIPPED, &sim);
+	CHECK(ctl_lqr(&c, &sim, 3, 1, 0, 0, 1e-12) == 0);
+	CHECK(ctl_kalman(&c, &sim, 25) == 0);
+	CHECK_MSG(c.kresid < 1e-12, "Kalman residual %g", c.kresid);
+	st_sim_start(&sim, 0, 0);
+	for (i = 1; i <= 3000; i++) {
+		double t = i * 0.002, ag = 3 * sin(30 * t) *
+		    sin(3.14159 * t / 6), fc = 0, f = sim.f[0];
+
+		memcpy(xprev, sim.x, sizeof(xprev));
+		if (st_sim_advance(&sim, t, ag) != 0)
+			break;
+		/* the law saw the estimate at the previous instant: zh
+		   now holds it (updated at the start of the call) */
+		memcpy(zh, c.zh, sizeof(zh));
+		for (k = 0; k < 3; k++)
+			fc -= c.g[k] * zh[k] + c.g[3 + k] * zh[3 + k];
+		if (sim.cmd[0] != ((fc - f) * f > 0 ? 2.25 : 0))
+			bad++;
+		if (t > 1)
+			for (k = 0; k < 3; k++) {
+				peak = fmax(peak, fabs(xprev[k]));
+				err = fmax(err, fabs(zh[k] - xprev[k]));
+			}
+	}
+	CHECK(i == 3001);
+	printf("observer: largest error %.3g of the peak %.3g\n", err, peak);
+	CHECK_MSG(err < 0.05 * peak, "observer error %g of peak %g", err,
+	    peak);
+	CHECK_MSG(bad == 0, "clipped with observer: %d commands off", bad);
+	st_sim_free(&sim);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -204,5 +252,6 @@ main(int argc, char **argv)
 	test_lyap();
 	test_care();
 	test_laws();
+	test_observer();
 	return check_report(argv[0]);
 }
