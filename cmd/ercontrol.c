@@ -16,6 +16,7 @@
 #include "cheb.h"
 #include "control.h"
 #include "erk.h"
+#include "hysfile.h"
 #include "hysteresis.h"
 #include "structure.h"
 #include "util.h"
@@ -89,7 +90,8 @@ static const char options_help[] =
 "                        NAME_2 for its u and u^2 terms), bingham\n"
 "                        (plates, thick, l, b, hi, ho, eta, alpha, beta,\n"
 "                        v0: linear below |v| = v0, default 1 mm/s),\n"
-"                        cheb=FILE (an erfit model f(x, v, E)); and vmax,\n"
+"                        cheb=FILE (an erfit model f(x, v, E)), hys=FILE\n"
+"                        (an erident hysteresis model); and vmax,\n"
 "                        lag (the rate eta, 1/s); repeatable\n"
 "  --control LAW         none, off, on, constant=V, sweep, clipped-optimal,\n"
 "                        lyapunov, bang-bang, max-energy, mhf, skyhook,\n"
@@ -259,7 +261,26 @@ load_cheb(const char *path, struct cheb_model *m)
 
 	if ((fp = fopen(path, "r")) == NULL)
 		die("%s: %s", path, strerror(errno));
+	if (hys_file_is_model(fp))
+		die("%s: a hysteretic model (erident hysteresis): give it as "
+		    "hys=FILE", path);
 	if (cheb_model_read(fp, m, err, sizeof(err)) != 0)
+		die("%s: %s", path, err);
+	fclose(fp);
+}
+
+/* a hysteretic model file of erident hysteresis; its control is the
+ * damper's command */
+static void
+load_hys(const char *path, struct hys_model *m)
+{
+	char err[256], control[HYS_NAMESZ];
+	FILE *fp;
+
+	if ((fp = fopen(path, "r")) == NULL)
+		die("%s: %s", path, strerror(errno));
+	if (hys_model_read(fp, m, control, sizeof(control), err,
+	    sizeof(err)) != 0)
 		die("%s: %s", path, err);
 	fclose(fp);
 }
@@ -285,7 +306,8 @@ parse_damper(const char *arg)
 		eq = strchr(p, '=');
 		if (strcmp(p, "viscous") == 0 || strcmp(p, "dyke1996") == 0 ||
 		    strcmp(p, "bouc-wen") == 0 || strcmp(p, "spencer") == 0 ||
-		    strcmp(p, "bingham") == 0 || strncmp(p, "cheb=", 5) == 0) {
+		    strcmp(p, "bingham") == 0 || strncmp(p, "cheb=", 5) == 0 ||
+		    strncmp(p, "hys=", 4) == 0) {
 			if (model)
 				erk_usage("--damper: two models in '%s'", arg);
 			model = 1;
@@ -304,6 +326,9 @@ parse_damper(const char *arg)
 				    HYS_SPENCER;
 				d->hys.p[HP_N][0] = 2;
 				d->hys.eta = INFINITY;
+			} else if (strncmp(p, "hys=", 4) == 0) {
+				d->kind = SD_HYS;
+				load_hys(p + 4, &d->hys);
 			} else if (strcmp(p, "bingham") == 0) {
 				d->kind = SD_BINGHAM;
 				d->dev.plates = 1;
