@@ -58,7 +58,7 @@ FIGS = fig-3.3 fig-3.4 fig-3.5 fig-3.7 fig-3.8 fig-6.1 fig-B.3 fig-B.4 \
 	fig-6.27 fig-6.28 fig-6.29 fig-6.30 fig-6.32 fig-6.33 fig-6.34 fig-6.35 \
 	fig-B.9 fig-B.10
 ifeq ($(HAVE_SHARED),yes)
-FIGS += fig-mr-quake
+FIGS += fig-mr-quake fig-mr-quake-hys fig-mr-loops-hys
 endif
 
 PNGS = $(FIGS:%=$(R)/%.png)
@@ -72,6 +72,7 @@ TABLES = $(T)/fig-3.3.csv $(T)/fig-3.5.csv $(T)/fig-3.7.csv $(T)/fig-3.8.csv \
 	$(T)/pred-E3.2.csv $(T)/pred-E1.3.csv $(T)/fig-B.9.csv
 ifeq ($(HAVE_SHARED),yes)
 TABLES += $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
+TABLES += $(T)/fig-mr-quake-hys.csv $(T)/fig-mr-quake-hys-e.csv $(T)/fig-mr-loops-hys.csv
 endif
 
 ifeq ($(HAVE_GNUPLOT),yes)
@@ -119,6 +120,8 @@ $(call fig,fig-6.33) $(call fig,fig-6.34): $(T)/pred-E3.2.csv
 $(call fig,fig-6.35): $(T)/pred-E1.3.csv
 $(call fig,fig-B.9) $(call fig,fig-B.10): $(T)/fig-B.9.csv
 $(call fig,fig-mr-quake): $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
+$(call fig,fig-mr-quake-hys): $(T)/fig-mr-quake-hys.csv $(T)/fig-mr-quake-hys-e.csv
+$(call fig,fig-mr-loops-hys): $(T)/fig-mr-loops-hys.csv
 
 # ---- tables: one pipeline each (scripts/fig-*.sh) -------------------------
 # run a table script: $(call table,SCRIPT,ARGS)
@@ -153,6 +156,19 @@ $(T)/pred-E1.3.csv: $(S)/fig-6.32.sh $(LIB) $(M)/large-no1.3.model $(DATA)/large
 	$(call table,fig-6.32.sh,$(M)/large-no1.3.model $(DATA)/large-E1.3-random.csv)
 $(T)/pred-quake-%A.csv: $(S)/fig-6.32.sh $(LIB) $(M)/mr-sine.model $(SHARED)/mr-quake/quake-%A.csv $(ERPREDICT)
 	$(call table,fig-6.32.sh,$(M)/mr-sine.model $(SHARED)/mr-quake/quake-$*A.csv 20 30 4)
+# The measured MR damper against the static and the hysteretic models:
+# 12 to 16 s of the quake at 0.2 and 1.0 A, every 2nd sample, and the
+# errors over all the quake records; one cycle of two sinusoidal tests.
+HYS = $(M)/mr-sine.model $(M)/mr-spencer.model $(M)/mr-bouc-wen.model
+HYSQUAKE = $(SHARED)/mr-quake/quake-0.2A.csv $(SHARED)/mr-quake/quake-1.0A.csv
+HYSLOOPS = $(SHARED)/mr-sine/sine-10mm-1Hz-0.5A.csv 8 9 $(SHARED)/mr-sine/sine-2mm-5Hz-1A.csv 1.6 1.8
+$(T)/fig-mr-quake-hys.csv: $(S)/fig-mr-quake-hys.sh $(LIB) $(HYS) $(HYSQUAKE) $(ERPREDICT)
+	$(call table,fig-mr-quake-hys.sh,$(HYS) 12 16 2 $(HYSQUAKE))
+$(T)/fig-mr-quake-hys-e.csv: $(S)/fig-mr-quake-hys.sh $(LIB) $(HYS) $(QUAKE) $(ERPREDICT)
+	$(call table,fig-mr-quake-hys.sh,-e $(HYS) $(QUAKE))
+$(T)/fig-mr-loops-hys.csv: $(S)/fig-mr-loops-hys.sh $(LIB) $(M)/mr-sine.model $(M)/mr-spencer.model \
+		$(filter %.csv,$(HYSLOOPS)) $(ERPREDICT)
+	$(call table,fig-mr-loops-hys.sh,$(M)/mr-sine.model $(M)/mr-spencer.model $(HYSLOOPS))
 $(T)/fig-B.9.csv: $(S)/fig-B.9.sh $(LIB) $(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv $(ERIDENT)
 	$(call table,fig-B.9.sh,$(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv)
 
@@ -172,6 +188,12 @@ $(M)/mr-sine.model: $(MRSINE) $(ERFIT)
 	@mkdir -p $(M)
 	for f in $(MRSINE); do sed 1d $$f; done | \
 	$(ERFIT) --names t,x,v,f,I --vars x,v,I --degree 7,11,4 >$@.tmp && mv $@.tmp $@
+# Its hysteretic models (erident hysteresis, alpha, c0, c1 linear in I, no
+# lag): mr-spencer.model, mr-bouc-wen.model; some 15 and 9 s of CPU.
+$(M)/mr-spencer.model $(M)/mr-bouc-wen.model: $(M)/mr-%.model: $(MRSINE) $(ERIDENT)
+	@mkdir -p $(M)
+	for f in $(MRSINE); do sed 1d $$f; done | \
+	$(ERIDENT) hysteresis --names t,x,v,f,I --control I --model $* >$@.tmp && mv $@.tmp $@
 
 # ---- metrics --------------------------------------------------------------
 # Model errors (6.12) on the records they were fitted to and on records
