@@ -869,6 +869,27 @@ objective_value(const struct run *r, int k)
 	return best;
 }
 
+/* a summary row that is not a response: name, value (a count or a number),
+ * its time when it has one, and empty rms and ratio */
+static void
+info_row(struct erk *e, const char *name, double x, int count, double t,
+    int ref)
+{
+	erk_str(e, 0, name);
+	if (count)
+		erk_count(e, 1, x);
+	else
+		erk_num(e, 1, x);
+	if (isnan(t))
+		erk_str(e, 2, "");
+	else
+		erk_num(e, 2, t);
+	erk_str(e, 3, "");
+	if (ref)
+		erk_str(e, 4, "");
+	erk_row(e);
+}
+
 static void
 write_summary(struct erk *e, struct run *r, struct run *ref)
 {
@@ -925,90 +946,40 @@ write_summary(struct erk *e, struct run *r, struct run *ref)
 		}
 		erk_row(e);
 	}
-	erk_str(e, 0, "E_residual_max");
-	erk_num(e, 1, r->rmax);
-	erk_num(e, 2, r->trmax);
-	erk_str(e, 3, "");
-	if (ref)
-		erk_str(e, 4, "");
-	erk_row(e);
+	info_row(e, "E_residual_max", r->rmax, 0, r->trmax, ref != NULL);
 	/* how the run was made */
 	(void)st_modes(&st, w, NULL);
 	for (i = 0; i < st.n; i++) {
 		snprintf(nm, sizeof(nm), "freq%d", i + 1);
-		erk_str(e, 0, nm);
-		erk_num(e, 1, w[i] / (2 * 3.14159265358979323846));
-		erk_str(e, 2, "");
-		erk_str(e, 3, "");
-		if (ref)
-			erk_str(e, 4, "");
-		erk_row(e);
+		info_row(e, nm, w[i] / (2 * 3.14159265358979323846), 0, NAN,
+		    ref != NULL);
 	}
-	erk_str(e, 0, "rk4_steps");
-	erk_count(e, 1, (double)s->nsub);
-	erk_str(e, 2, "");
-	erk_str(e, 3, "");
-	if (ref)
-		erk_str(e, 4, "");
-	erk_row(e);
-	erk_str(e, 0, "h_min");
-	erk_num(e, 1, s->hmin);
-	erk_str(e, 2, "");
-	erk_str(e, 3, "");
-	if (ref)
-		erk_str(e, 4, "");
-	erk_row(e);
-	erk_str(e, 0, "h_max");
-	erk_num(e, 1, s->hmax);
-	erk_str(e, 2, "");
-	erk_str(e, 3, "");
-	if (ref)
-		erk_str(e, 4, "");
-	erk_row(e);
+	info_row(e, "rk4_steps", (double)s->nsub, 1, NAN, ref != NULL);
+	info_row(e, "h_min", s->hmin, 0, NAN, ref != NULL);
+	info_row(e, "h_max", s->hmax, 0, NAN, ref != NULL);
 	if (r->law == CTL_INVERSE) {
 		static const char *const cn[3] = { "inverse_wrong_way",
 			"inverse_at_0", "inverse_at_vmax" };
 
 		for (i = 0; i < 3; i++) {
-			erk_str(e, 0, cn[i]);
-			erk_count(e, 1, (double)r->ctl.nclamp[i]);
-			erk_str(e, 2, "");
-			erk_str(e, 3, "");
-			if (ref)
-				erk_str(e, 4, "");
-			erk_row(e);
+			info_row(e, cn[i], (double)r->ctl.nclamp[i], 1, NAN,
+			    ref != NULL);
 		}
 	}
 	if (r->law == CTL_CLIPPED || r->law == CTL_LYAPUNOV ||
 	    r->law == CTL_INVERSE) {
-		erk_str(e, 0, r->law == CTL_LYAPUNOV ? "lyapunov_residual" :
-		    "care_residual");
-		erk_num(e, 1, r->ctl.resid);
-		erk_str(e, 2, "");
-		erk_str(e, 3, "");
-		if (ref)
-			erk_str(e, 4, "");
-		erk_row(e);
+		info_row(e, r->law == CTL_LYAPUNOV ? "lyapunov_residual" :
+		    "care_residual", r->ctl.resid, 0, NAN, ref != NULL);
 		if (r->ctl.observer) {
-			erk_str(e, 0, "kalman_residual");
-			erk_num(e, 1, r->ctl.kresid);
-			erk_str(e, 2, "");
-			erk_str(e, 3, "");
-			if (ref)
-				erk_str(e, 4, "");
-			erk_row(e);
+			info_row(e, "kalman_residual", r->ctl.kresid, 0, NAN,
+			    ref != NULL);
 		}
 	}
 	for (i = 0; i < s->m; i++)
 		if (dampers[i].kind == SD_CHEB) {
 			snprintf(nm, sizeof(nm), "outside%d", i + 1);
-			erk_str(e, 0, nm);
-			erk_count(e, 1, (double)s->nout[i]);
-			erk_str(e, 2, "");
-			erk_str(e, 3, "");
-			if (ref)
-				erk_str(e, 4, "");
-			erk_row(e);
+			info_row(e, nm, (double)s->nout[i], 1, NAN,
+			    ref != NULL);
 		}
 }
 
