@@ -715,7 +715,7 @@ static const struct erk_spec hspec = {
 	"  --starts N            the best N starting points run on (1 to 3;\n"
 	"                        default 1)\n"
 	"  --maxiter N           iterations at most (default 100)\n"
-	"  --threads N           threads (default 2)\n"
+	"  --threads N           threads (1 to 16; default 2)\n"
 	"  --hmax S              longest RK4 sub-step (s; default: from the "
 	"stiffness)\n"
 	"  --window W            records each side to derive v (default 1)\n"
@@ -769,7 +769,7 @@ opt_hys(int c, const char *arg)
 		    100000);
 		return 0;
 	case OPT_THREADS:
-		hthreads = (int)erk_parse_option_count("--threads", arg, 1, 64);
+		hthreads = (int)erk_parse_option_count("--threads", arg, 1, 16);
 		return 0;
 	case OPT_HMAX:
 		hhmax = erk_parse_option_number("--hmax", arg);

@@ -10,7 +10,7 @@
 #include "linalg.h"
 
 #define NPMAX	(HYS_NP * 3 + 1)
-#define MAXTHREADS 64
+#define MAXTHREADS 16
 
 /* one fitted number: a model coefficient p[j][k] (j = -1: the lag rate),
  * and the coefficients it moves (gamma follows A and beta when
@@ -645,11 +645,9 @@ linear_start(const struct hys_data *d, const struct hys_fit *F, double Ag,
 	if (hys_simulate(&zm, d, z, NULL, NULL, NULL) != 0)
 		goto out;
 	for (r = 0, i = 0; i < d->n; i += stride, r++) {
-		double u = d->u[i], q[HYS_NP];
+		double u = d->u[i];
 
 		/* the force of the fixed coefficients, to be taken off */
-		for (j = 0; j < HYS_NP; j++)
-			q[j] = m->p[j][0] + u * (m->p[j][1] + u * m->p[j][2]);
 		fx = 0;
 		for (j = 0; j < HYS_NP; j++)
 			for (k = 0; k < 3; k++) {
@@ -665,7 +663,6 @@ linear_start(const struct hys_data *d, const struct hys_fit *F, double Ag,
 				else if (j == HP_F0)
 					fx += m->p[j][k] * up;
 			}
-		(void)q;
 		for (c = 0; c < nc; c++) {
 			j = col[c][0];
 			k = col[c][1];

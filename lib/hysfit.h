@@ -35,7 +35,7 @@ struct hys_fit {
 	double tol;			/* converged: the sum of squares falls
 					   by less than tol of itself over 5
 					   iterations */
-	int threads;
+	int threads;			/* 1 to 16 */
 	/* out */
 	double se[HYS_NP][3], se_eta;	/* standard errors, NAN where not
 					   determined (at a bound, or the
