@@ -111,7 +111,7 @@ static const struct erk_spec spec_template = {
 	"[options] < slice\n"
 	"       erfit --merge [-o FILE] [--ridge L] partial-file ...",
 	"Fits a Chebyshev model of the target in the variables to the\n"
-	"records (PHYSICS.md section 5) and writes the model file that\n"
+	"records (Gavin 1994, chapter V) and writes the model file that\n"
 	"erpredict(1) applies: by least squares, or by the dissertation's\n"
 	"inverse-distance interpolation onto the grid of Chebyshev zeros.",
 	options_help, par, 0, longopts, "o:", opt

@@ -8,13 +8,15 @@
 #   .\" ex: output     the block is exactly what the run block before it
 #                      writes on standard output
 #   .\" ex: session    "$ " lines are commands (with their continuation
-#                      lines), each followed by exactly the output it writes
+#                      lines, run in one shell), each followed by exactly the
+#                      output it writes
 #                      (its standard output, then its standard error); a gnuplot command's output, a
-#                      drawing, is not compared but it must exit 0 and say
+#                      drawing, is not compared but it must say
 #                      nothing on stderr (without gnuplot it is skipped)
-#   .\" ex: needs data     the block reads the measured records (ERKIT_DATA,
-#                          tests/data.sh); gnuplot: it runs gnuplot.  Without
-#                          them the block is skipped, and named on one line
+#   .\" ex: needs data gnuplot ...   the block reads the measured records
+#                      (ERKIT_DATA, tests/data.sh), runs gnuplot, or another
+#                      command (parallel) that may not be installed; without
+#                      them it is skipped, and named on one line
 #   .\" ex: setup CMD  a hidden line run first, in the same shell (make an
 #                      input file the text presumes, or d=$ERKIT_DATA)
 #   .\" ex: check CMD  an assertion run after the block, in its directory;
@@ -88,9 +90,8 @@ run_page() {
 		for need in $(cat "$p/b/$n.needs"); do
 			case $need in
 			data) [ -n "$ERKIT_DATA" ] || why="$why data" ;;
-			gnuplot) [ $have_gnuplot = 1 ] || why="$why gnuplot" ;;
-			*) echo "FAIL $at: needs $need: not data or gnuplot"
-			   nfail=$((nfail + 1)) ;;
+			*) command -v "$need" >/dev/null 2>&1 ||
+				why="$why $need" ;;
 			esac
 		done
 		if [ "$kind" = output ] && [ $skipout = 1 ]; then
@@ -98,7 +99,7 @@ run_page() {
 		fi
 		skipout=0
 		if [ -n "$why" ]; then
-			skipped="$skipped $at"
+			skipped="$skipped $at($(echo $why | tr " " ,))"
 			skipout=1
 			n=$((n + 1))
 			continue
@@ -124,23 +125,39 @@ run_page() {
 				nfail=$((nfail + 1))
 			fi ;;
 		session)
+			# one shell for all the commands, as a reader types them;
+			# a marker line after each splits the outputs
+			cp "$p/b/$n.setup" "$p/script"
 			k=1
 			while [ -f "$p/b/$n.c$k" ]; do
-				cat "$p/b/$n.setup" "$p/b/$n.c$k" >"$p/script"
 				if head -1 "$p/b/$n.c$k" | grep -q '^gnuplot' &&
 				    [ $have_gnuplot = 0 ]; then
-					skipped="$skipped $at/$k"
-				elif head -1 "$p/b/$n.c$k" | grep -q '^gnuplot'; then
-					(cd "$p/w" && sh "$p/script" >"$OUT" 2>"$ERR")
-					st=$?
-					if [ $st != 0 ] || [ -s "$ERR" ]; then
-						echo "FAIL $at: command $k, gnuplot: exit" \
-						    "status $st:"
+					skipped="$skipped $at/$k(gnuplot)"
+					echo : >>"$p/script"
+				else
+					cat "$p/b/$n.c$k" >>"$p/script"
+				fi
+				echo "echo '@@ex $k'; echo '@@ex $k' >&2" >>"$p/script"
+				k=$((k + 1))
+			done
+			(cd "$p/w" && sh "$p/script" >"$p/sout" 2>"$p/serr")
+			rm -f "$p"/o.* "$p"/e.*
+			awk -v f="$p/o." '/^@@ex [0-9]+$/ { k++; next }
+			    { print >(f (k + 1)) }' "$p/sout"
+			awk -v f="$p/e." '/^@@ex [0-9]+$/ { k++; next }
+			    { print >(f (k + 1)) }' "$p/serr"
+			k=1
+			while [ -f "$p/b/$n.c$k" ]; do
+				touch "$p/o.$k" "$p/e.$k"
+				cp "$p/o.$k" "$OUT"
+				cp "$p/e.$k" "$ERR"
+				if head -1 "$p/b/$n.c$k" | grep -q '^gnuplot'; then
+					if [ -s "$ERR" ]; then
+						echo "FAIL $at: command $k, gnuplot:"
 						head -10 "$ERR"
 						nfail=$((nfail + 1))
 					fi
 				else
-					(cd "$p/w" && sh "$p/script" >"$OUT" 2>"$ERR")
 					cat "$OUT" "$ERR" >"$p/both"
 					if ! cmp -s "$p/b/$n.o$k" "$p/both"; then
 						echo "FAIL $at: command $k," \
@@ -208,7 +225,7 @@ for pg in "$@"; do
 done
 [ -n "$none" ] && echo "examples: no examples in:$none"
 if [ -n "$skipped" ]; then
-	echo "examples: skipped, no measured records or no gnuplot ($ERKIT_DATA_HINT):$skipped"
+	echo "examples: skipped, without the measured records ($ERKIT_DATA_HINT) or a command:$skipped"
 fi
 echo "examples ($(basename "$B")): $blocks blocks; pages $pass passed, $fail failed"
 [ $fail -eq 0 ]
