@@ -9,6 +9,7 @@
 # The declarations are roff comments between the previous .EE and the .EX:
 #   .\" ex: run | session | output    .\" ex: needs data | gnuplot ...
 #   .\" ex: setup CMD    .\" ex: check CMD    .\" ex: status N
+#   .\" ex: at N         (the line to name in messages, for the README)
 function unroff(s) {
 	gsub(/\\-/, "-", s)
 	gsub(/\\\(aq/, "'", s)
@@ -22,7 +23,7 @@ function unroff(s) {
 	return s
 }
 function reset() {
-	kind = ""; needs = ""; setup = ""; check = ""; status = ""
+	kind = ""; needs = ""; setup = ""; check = ""; status = ""; at = ""
 }
 # does the shell command text c go on (an open quote, a trailing \ or |,
 # && or ||, or a here-document not yet ended)?
@@ -79,6 +80,7 @@ BEGIN { reset(); n = 0 }
 	else if (kw == "setup") setup = setup rest "\n"
 	else if (kw == "check") check = check rest "\n"
 	else if (kw == "status") status = rest
+	else if (kw == "at") at = rest
 	else print FILENAME ":" FNR ": unknown declaration: " kw >(D "/undeclared")
 	next
 }
@@ -95,7 +97,7 @@ BEGIN { reset(); n = 0 }
 	n++
 	f = D "/" n
 	print kind >(f ".kind"); close(f ".kind")
-	print FNR >(f ".line"); close(f ".line")
+	print (at != "" ? at : FNR) >(f ".line"); close(f ".line")
 	printf "%s", needs >(f ".needs"); close(f ".needs")
 	printf "%s", setup >(f ".setup"); close(f ".setup")
 	printf "%s", check >(f ".check"); close(f ".check")

@@ -16,7 +16,8 @@
 #   .\" ex: needs data gnuplot ...   the block reads the measured records
 #                      (ERKIT_DATA, tests/data.sh), runs gnuplot, or another
 #                      command (parallel) that may not be installed; without
-#                      them it is skipped, and named on one line
+#                      them it is skipped, and named on one line; "slow"
+#                      blocks run with ERKIT_CHECK_ALL=1 (make check-all)
 #   .\" ex: setup CMD  a hidden line run first, in the same shell (make an
 #                      input file the text presumes, or d=$ERKIT_DATA)
 #   .\" ex: check CMD  an assertion run after the block, in its directory;
@@ -74,6 +75,10 @@ run_page() {
 		    "$top/tests/examples-README" "$top/README" >"$p/page" &&
 		    awk -v D="$p/b" -f "$top/tests/examples-extract.awk" "$p/page"
 		PATH=$p/w/bin:$PATH
+		if [ -n "$ERKIT_DATA" ]; then
+			mkdir "$p/shared"
+			ln -s "$ERKIT_DATA" "$p/shared/data"
+		fi
 	else
 		awk -v D="$p/b" -f "$top/tests/examples-extract.awk" "$page"
 	fi
@@ -90,6 +95,8 @@ run_page() {
 		for need in $(cat "$p/b/$n.needs"); do
 			case $need in
 			data) [ -n "$ERKIT_DATA" ] || why="$why data" ;;
+			slow) [ "${ERKIT_CHECK_ALL:-0}" = 1 ] ||
+				why="$why slow(check-all)" ;;
 			*) command -v "$need" >/dev/null 2>&1 ||
 				why="$why $need" ;;
 			esac
