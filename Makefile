@@ -66,21 +66,55 @@ $(B)/tests/%: tests/tools/%.c $(B)/liberkit.a lib/*.h
 
 build-tests: $(BINS) $(UNITS) $(TOOLS)
 
+# make check runs JOBS tests at a time (the unit-test programs, the cases
+# and the example scripts); the builds run -j$(JOBS) unless make was given
+# its own -j.
+JOBS   = 2
+MAKEJ  = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS))
+SANCC  = $(CC) -fsanitize=address,undefined -fno-sanitize-recover=all
+SANOPT = -O1 -fno-omit-frame-pointer
+
 # Run the unit tests and the end-to-end cases against build directory B.
 run-tests: build-tests
-	@sh tests/run-unit.sh $(B) $(UNITS)
-	@sh tests/run.sh $(B)
+	@sh tests/run-unit.sh -j$(JOBS) $(B) $(UNITS)
+	@sh tests/run.sh -j$(JOBS) $(CASEFLAGS) $(B)
 
-check: all
+# Every test, a line per stage.  The tests that read the measured records
+# (../shared/data, or ERKIT_DATA=DIR) are skipped by name without them;
+# ERKIT_NEED_DATA=1 makes that an error.  check-all adds the slow extras.
+check:
+	@echo "== check 1/6: build the programs and tests (obj), and the sanitizer build (obj-san)"
+	@$(MAKE) -s $(MAKEJ) all build-tests B=obj
+	@$(MAKE) -s $(MAKEJ) build-tests B=obj-san OPT='$(SANOPT)' CC='$(SANCC)'
+	@echo "== check 2/6: unit tests and cases (obj)"
 	@$(MAKE) -s run-tests B=obj
-	@$(MAKE) -s run-tests B=obj-san OPT='-O1 -fno-omit-frame-pointer' \
-		CC='$(CC) -fsanitize=address,undefined -fno-sanitize-recover=all'
+	@echo "== check 3/6: the same under AddressSanitizer and UBSan (obj-san)"
+	@$(MAKE) -s run-tests B=obj-san OPT='$(SANOPT)' CC='$(SANCC)' \
+		CASEFLAGS='-x tests/sanitizer-slow'
+	@echo "== check 4/6: man pages: lint, options against --help, no project paths"
 	@sh tests/lint-man.sh
+	@sh tests/man-options.sh obj
+	@sh tests/man-paths.sh
+	@echo "== check 5/6: the examples of the README and the man pages (obj)"
+	@sh tests/examples.sh -j$(JOBS) obj
+	@echo "== check 6/6: properties, memory (rss, valgrind), figures"
 	@sh tests/property.sh obj
 	@sh tests/property.sh obj-san 4
 	@sh tests/rss.sh obj
 	@sh tests/valgrind.sh obj
 	@sh scripts/check-figures.sh obj/bin
+
+# check, then the slow extras: the cases of tests/sanitizer-slow under the
+# sanitizers, the README's slow blocks (make report), more property rounds
+# under the sanitizers, every figure of the report, the flat-memory test
+# at 10 million records
+check-all: check
+	@echo "== check-all: the slow extras"
+	@sh tests/run.sh -j$(JOBS) obj-san $$(sed 's/#.*//' tests/sanitizer-slow)
+	@ERKIT_CHECK_ALL=1 sh tests/examples.sh obj README
+	@sh tests/property.sh obj-san 15
+	@ERKIT_CHECK_ALL=1 sh scripts/check-figures.sh obj/bin
+	@sh tests/rss.sh obj 10000000
 
 bench: all $(B)/tests/reprint
 	@sh scripts/bench.sh $(B)
@@ -92,10 +126,14 @@ demo: all
 report: all
 	@$(MAKE) -f scripts/report.mk report
 
-install: all
-	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(MANPREFIX)/man7
+install: all install-man
+	mkdir -p $(DESTDIR)$(BINDIR)
 	for p in $(PROGS); do cp -f bin/$$p $(DESTDIR)$(BINDIR)/$$p; \
 		chmod 755 $(DESTDIR)$(BINDIR)/$$p; done
+
+# the pages alone (tests/man-paths.sh checks what this installs)
+install-man:
+	mkdir -p $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(MANPREFIX)/man7
 	for p in $(PROGS); do cp -f man/$$p.1 $(DESTDIR)$(MANPREFIX)/man1/$$p.1; \
 		chmod 644 $(DESTDIR)$(MANPREFIX)/man1/$$p.1; done
 	cp -f man/erkit.7 $(DESTDIR)$(MANPREFIX)/man7/erkit.7
@@ -109,7 +147,8 @@ uninstall:
 clean:
 	rm -rf obj obj-san bin report demo-out
 
-.PHONY: all bin-links build-tests run-tests check bench demo report install \
+.PHONY: all bin-links build-tests run-tests check check-all bench demo report install \
+	install-man \
 	uninstall clean
 
 # ---- Hardening (issue 10): fuzzing and the stress test -------------------

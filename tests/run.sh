@@ -10,17 +10,21 @@
 # (or $ERKIT_DATA/...); without the records (tests/data.sh) such a case is
 # skipped, and named on one line.
 #
-# Usage: sh tests/run.sh [-jN] B [case ...]
+# Usage: sh tests/run.sh [-jN] [-x FILE] B [case ...]
 #   -jN  run N cases at a time (default 1; make check uses -j2).  The
 #        slowest cases of the last full run (B/tests/case-times) start
 #        first.  Failures are reported as they happen, a progress line
 #        every 50 cases, and last the line "cases (B): N passed, N failed".
+#   -x FILE  leave out the cases FILE names (one a line, # comments), and
+#        name them on one line (make check's sanitizer pass leaves the
+#        slowest to make check-all).
 set -u
-jobs=1
+jobs=1 leave=
 while [ $# -gt 0 ]; do
 	case $1 in
 	-j)	jobs=${2:?}; shift 2 ;;
 	-j*)	jobs=${1#-j}; shift ;;
+	-x)	leave=${2:?}; shift 2 ;;
 	*)	break ;;
 	esac
 done
@@ -49,6 +53,10 @@ for d in "$@"; do
 	d=${d%/}
 	case $d in /*) ;; *) d=$top/tests/cases/$d ;; esac
 	[ -f "$d/cmd" ] || continue
+	if [ -n "$leave" ] && sed 's/#.*//' "$leave" | grep -qx "[ 	]*$(basename "$d")[ 	]*"; then
+		echo "$(basename "$d")" >>"$tmp/left"
+		continue
+	fi
 	printf '%s\n' "$d"
 done >"$tmp/dirs"
 times=$B/tests/case-times
@@ -145,6 +153,9 @@ if [ "$full" = 1 ] && [ -z "$skipped" ] && [ -d "$B/tests" ]; then
 	for r in "$tmp"/res/*; do
 		printf '%s %s\n' "$(basename "$r")" "$(sed -n '1s/^[a-z]* //p' "$r")"
 	done >"$times.tmp" && mv "$times.tmp" "$times"
+fi
+if [ -f "$tmp/left" ]; then
+	echo "cases ($bname): left to make check-all:" $(cat "$tmp/left")
 fi
 if [ -n "$skipped" ]; then
 	echo "cases ($bname): skipped, no measured records ($ERKIT_DATA_HINT):$skipped"
