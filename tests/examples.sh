@@ -64,6 +64,7 @@ run_page() {
 	page=$1
 	name=$(basename "$page")
 	p=$tmp/p-$name
+	opath=$PATH
 	mkdir -p "$p/b" "$p/w"
 	res=$tmp/res/$name
 	: >"$p/b/undeclared"
@@ -196,6 +197,7 @@ run_page() {
 	for s in $skipped; do
 		echo "skip $s" >>"$res"
 	done
+	PATH=$opath
 }
 
 worker() {
