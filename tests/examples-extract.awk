@@ -91,6 +91,7 @@ BEGIN { reset(); n = 0 }
 			print FILENAME ":" FNR ": an example that declares " \
 			    "nothing (.\\\" ex: run, session or output)" >(D "/undeclared")
 		skipb = 1
+		reset()
 		next
 	}
 	skipb = 0

@@ -31,6 +31,8 @@
 #
 # The README's indented blocks are declared in tests/examples-README (see
 # there); it runs in a scratch copy of the project, with bin/ on PATH.
+# A repeated erfit run (same arguments, same input) is served from the
+# first one's output: tests/examples-erfit.sh.
 #
 # Usage: sh tests/examples.sh [-jN] B [page ...]  (page: man/NAME or README)
 set -u
@@ -57,6 +59,17 @@ if [ $# -eq 0 ]; then
 	set -- "$top"/man/*.[1-9] README
 fi
 mkdir "$tmp/res" "$tmp/claim"
+# a repeated erfit run is served from the first (tests/examples-erfit.sh;
+# ERKIT_EXAMPLES_CACHE=0: run every one)
+if [ "${ERKIT_EXAMPLES_CACHE:-1}" = 1 ]; then
+	mkdir "$tmp/wrap" "$tmp/cache"
+	printf '#!/bin/sh\nexec sh "%s" "$@"\n' "$top/tests/examples-erfit.sh" \
+	    >"$tmp/wrap/erfit"
+	chmod +x "$tmp/wrap/erfit"
+	ERKIT_ERFIT=$B/bin/erfit ERKIT_ERFIT_CACHE=$tmp/cache
+	export ERKIT_ERFIT ERKIT_ERFIT_CACHE
+	PATH=$tmp/wrap:$PATH
+fi
 
 # run_page PAGE: its blocks; the result in $tmp/res/NAME: "pass N",
 # "fail N" or "none", then "skip WHAT" lines; failures on stdout
@@ -76,6 +89,7 @@ run_page() {
 		    "$top/tests/examples-README" "$top/README" >"$p/page" &&
 		    awk -v D="$p/b" -f "$top/tests/examples-extract.awk" "$p/page"
 		PATH=$p/w/bin:$PATH
+		[ -d "$tmp/wrap" ] && PATH=$tmp/wrap:$PATH
 		if [ -n "$ERKIT_DATA" ]; then
 			mkdir "$p/shared"
 			ln -s "$ERKIT_DATA" "$p/shared/data"
