@@ -13,6 +13,15 @@ done
 t=$(mktemp "$c/in.XXXXXX") || exit 2
 cat >"$t"
 k=$({ printf '%s\n' "$@"; cksum <"$t"; } | cksum | tr ' ' _)
+# the first run holds a lock; one started meanwhile waits for its output
+# (up to 20 minutes, then runs itself)
+if [ ! -f "$c/$k.st" ] && ! mkdir "$c/$k.lock" 2>/dev/null; then
+	i=0
+	while [ ! -f "$c/$k.st" ] && [ $i -lt 1200 ]; do
+		sleep 1
+		i=$((i + 1))
+	done
+fi
 if [ ! -f "$c/$k.st" ]; then
 	"$real" "$@" <"$t" >"$t.out" 2>"$t.err"
 	echo $? >"$t.st"

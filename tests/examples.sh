@@ -56,7 +56,11 @@ have_gnuplot=0
 command -v gnuplot >/dev/null 2>&1 && have_gnuplot=1
 
 if [ $# -eq 0 ]; then
-	set -- "$top"/man/*.[1-9] README
+	# the longest first: the pages with the most blocks that read the
+	# measured records
+	set -- $(for pg in "$top"/man/*.[1-9]; do
+		echo "$(grep -c '^\.\\" ex: needs.*data' "$pg") $pg"
+	    done | sort -k1,1nr -k2 | cut -d' ' -f2-) README
 fi
 mkdir "$tmp/res" "$tmp/claim"
 # a repeated erfit run is served from the first (tests/examples-erfit.sh;
