@@ -121,7 +121,7 @@ run_page() {
 			esac
 		done
 		if [ "$kind" = output ] && [ $skipout = 1 ]; then
-			why=" (its command was skipped)"
+			why=after-a-skipped-block
 		fi
 		skipout=0
 		if [ -n "$why" ]; then
@@ -207,7 +207,7 @@ run_page() {
 	done
 	if [ $nfail -gt 0 ]; then
 		echo "fail $nrun" >"$res"
-	elif [ $nrun -gt 0 ]; then
+	elif [ $nrun -gt 0 ] || [ -n "$skipped" ]; then
 		echo "pass $nrun" >"$res"
 	else
 		echo "none 0" >"$res"
