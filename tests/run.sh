@@ -127,7 +127,8 @@ worker() {
 		run_case "$d" "$w"
 		echo x >>"$tmp/done"
 		n=$(wc -l <"$tmp/done" | tr -d ' ')
-		if [ $((n % 50)) -eq 0 ] && [ "$n" -lt "$total" ]; then
+		if [ $((n % 50)) -eq 0 ] && [ "$n" -lt "$total" ] &&
+		    mkdir "$tmp/claim/.$n" 2>/dev/null; then
 			echo "cases ($bname): $n of $total done"
 		fi
 	done <"$tmp/list"
