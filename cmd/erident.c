@@ -852,6 +852,7 @@ hys_items(struct hys_fit *F, const char *list, int what)
 static int
 run_hysteresis(int argc, char **argv)
 {
+	static struct erk_spec spec;
 	struct erk e;
 	struct hys_fit F;
 	struct hys_data d;
@@ -866,12 +867,9 @@ run_hysteresis(int argc, char **argv)
 		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
 		    PAR_REQUIRED | PAR_NOOPTION,
 		    "the control (--control)");
-	{
-		struct erk_spec spec = hspec;
-
-		spec.npar = nhpar;
-		erk_init(&e, &spec, argc, argv);
-	}
+	spec = hspec;		/* e keeps a pointer to it */
+	spec.npar = nhpar;
+	erk_init(&e, &spec, argc, argv);
 	if (hcontrol == NULL)
 		erk_usage("--control COL is needed (or --control none)");
 	if (e.argi < argc)

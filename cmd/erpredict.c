@@ -74,7 +74,8 @@ static const struct option longopts[] = {
 };
 
 static const char options_help[] =
-"  -m, --model FILE      the model (erfit output); required\n"
+"  -m, --model FILE      the model (erfit or erident hysteresis output);\n"
+"                        required\n"
 "  --summary             instead of the records, one record of n, rmse, e,\n"
 "                        max_abs, clamped\n"
 "  --summary-by COL      one summary record per value of column COL\n"
@@ -93,7 +94,9 @@ static const char options_help[] =
 "                        (default: the middle of its bounds)\n"
 "  --window W            a model variable v missing from the input is\n"
 "                        derived from t and x over W records each side\n"
-"                        (default: the model's own window, else 1)\n";
+"                        (default: the model's own window, else 1)\n"
+"  --state               a hysteretic model: write its state z, y (Spencer)\n"
+"                        and the lagged control u_f too\n";
 
 static int	opt(int, const char *);
 static void	load(const char *, struct cheb_model *);
@@ -124,7 +127,8 @@ static const struct erk_spec spec_template = {
 	"       erpredict -m MODEL --summary[-by COL] [options] < records\n"
 	"       erpredict -m INVERSE --forward MODEL [options] < records\n"
 	"       erpredict -m MODEL --grid NxM [--at NAME=X,...]",
-	"Evaluates a Chebyshev model written by erfit(1) for each record and\n"
+	"Evaluates a Chebyshev model written by erfit(1), or a hysteretic\n"
+	"model written by erident(1) hysteresis along the records, and\n"
 	"appends <target>_hat and, where the record has the target, <target>_res\n"
 	"(measured minus predicted).  The quantities are the model's variables.",
 	options_help, par, 0, longopts, "m:", opt

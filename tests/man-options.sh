@@ -32,7 +32,7 @@ opts() {
 }
 modes() {
 	case $1 in
-	erident) echo duct rheometer device ;;
+	erident) echo duct rheometer device hysteresis ;;
 	esac
 }
 # a section of a man page: .SH NAME up to the next .SH
