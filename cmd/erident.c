@@ -663,7 +663,7 @@ static const char *hnames[NHO] = { "name", "value", "se" };
 
 enum { OPT_MODEL = 600, OPT_CONTROL, OPT_ORDER, OPT_LAG, OPT_FIX,
 	OPT_START, OPT_BOUND, OPT_STARTS, OPT_MAXITER, OPT_THREADS,
-	OPT_HMAX, OPT_HWINDOW };
+	OPT_HMAX, OPT_HWINDOW, OPT_VARY };
 
 static const struct option hopts[] = {
 	{ "model", required_argument, NULL, OPT_MODEL },
@@ -678,13 +678,14 @@ static const struct option hopts[] = {
 	{ "threads", required_argument, NULL, OPT_THREADS },
 	{ "hmax", required_argument, NULL, OPT_HMAX },
 	{ "window", required_argument, NULL, OPT_HWINDOW },
+	{ "vary", required_argument, NULL, OPT_VARY },
 	{ NULL, 0, NULL, 0 }
 };
 
 static int hkind = HYS_SPENCER, horder = 1, hstarts = 1, hmaxiter = 100;
 static int hthreads = 2, hwindow = 1;
 static double hlag = NAN, hhmax;	/* hlag: NAN fit or none by rule */
-static const char *hcontrol, *hout, *hfix, *hstart, *hbound;
+static const char *hcontrol, *hout, *hfix, *hstart, *hbound, *hvary;
 
 static const struct erk_spec hspec = {
 	"erident",
@@ -702,6 +703,10 @@ static const struct erk_spec hspec = {
 	"  --order N             alpha, c0, c1 of degree N in the control (1 "
 	"or 2;\n"
 	"                        default 1)\n"
+	"  --vary LIST           the parameters that depend on the control "
+	"(default\n"
+	"                        alpha,c0 and c1 for Spencer; gamma follows A "
+	"and beta)\n"
 	"  --lag R               the control's lag rate eta (1/s), none, or fit"
 	"\n"
 	"                        (default: fit when the control changes within "
@@ -776,6 +781,9 @@ opt_hys(int c, const char *arg)
 		if (!(hhmax > 0) || isinf(hhmax))
 			erk_usage("--hmax: a time > 0 (s), not '%s'", arg);
 		return 0;
+	case OPT_VARY:
+		hvary = arg;
+		return 0;
 	case OPT_HWINDOW:
 		hwindow = (int)erk_parse_option_count("--window", arg, 1, 64);
 		return 0;
@@ -845,6 +853,34 @@ hys_items(struct hys_fit *F, const char *list, int what)
 			if (what == 'f')
 				F->free[j][k] = 0;
 		}
+	}
+	free(s);
+}
+
+/* --vary: the parameters whose coefficients of u (to the order) are
+ * fitted; the others constant */
+static void
+hys_vary(struct hys_fit *F, const char *list, int order)
+{
+	char *s = xstrdup(list), *item, *save = NULL;
+	int j, k;
+
+	for (j = 0; j < HYS_NP; j++)
+		for (k = 1; k < 3; k++)
+			F->free[j][k] = 0;
+	for (item = strtok_r(s, ",", &save); item; item = strtok_r(NULL, ",",
+	    &save)) {
+		if (hys_coef_lookup(item, &j, &k) != 0 || j < 0 || k != 0)
+			erk_usage("--vary: no parameter '%s' (alpha, c0, c1, k0, "
+			    "k1, f0, beta, A, n)", item);
+		if (j == HP_GAMMA)
+			erk_usage("--vary: gamma follows A - beta; name A and "
+			    "beta");
+		if (!F->free[j][0])
+			erk_usage("--vary: %s is held (--fix) or not in the %s "
+			    "model", item, hys_kind_names[F->m.kind]);
+		for (k = 1; k <= order; k++)
+			F->free[j][k] = 1;
 	}
 	free(s);
 }
@@ -935,6 +971,12 @@ run_hysteresis(int argc, char **argv)
 		hys_items(&F, hstart, 's');
 	if (hfix)
 		hys_items(&F, hfix, 'f');
+	if (hvary) {
+		if (h_u < 0)
+			erk_usage("--vary needs a control");
+		/* the defaults' order: 0 when the control has one value */
+		hys_vary(&F, hvary, F.free[HP_ALPHA][1] ? horder : 0);
+	}
 	if (hbound)
 		hys_items(&F, hbound, 'b');
 	if (hys_fit_run(&d, &F, err, sizeof err) != 0)
