@@ -11,7 +11,8 @@ struct unit {
 
 static const char *const canonical[DIM_COUNT_] = {
 	"1", "m", "m/s", "m/s^2", "N", "Pa", "Pa s", "m^3/s", "Pa/m", "s",
-	"kg/m^3", "kV/mm", "A", "V", "J", "N s/m", "1/s"
+	"kg/m^3", "kV/mm, kA/m or A", "A", "V", "J", "N s/m", "1/s", "kA/m",
+	"Pa s^n"
 };
 
 /* Several spellings of a unit are accepted: what people type in a shell. */
@@ -58,7 +59,21 @@ static const struct unit units[] = {
 	{ "kN s/m", DIM_DAMPING, 1e3 }, { "kNs/m", DIM_DAMPING, 1e3 },
 	{ "N s/mm", DIM_DAMPING, 1e3 }, { "Ns/mm", DIM_DAMPING, 1e3 },
 	{ "1/s", DIM_RATE, 1 }, { "Hz", DIM_RATE, 1 },
+	{ "kA/m", DIM_HFIELD, 1 }, { "A/m", DIM_HFIELD, 1e-3 },
+	{ "kOe", DIM_HFIELD, 79.577471545947668 },
+	{ "Oe", DIM_HFIELD, 0.079577471545947668 },
+	{ "Pa s^n", DIM_CONSISTENCY, 1 }, { "Pa.s^n", DIM_CONSISTENCY, 1 },
+	{ "mPa s^n", DIM_CONSISTENCY, 1e-3 },
+	{ "mPa.s^n", DIM_CONSISTENCY, 1e-3 },
 };
+
+/* a unit of dimension d is accepted for a quantity of dimension dim */
+static int
+accepts(int dim, int d)
+{
+	return d == dim || (dim == DIM_FIELD && (d == DIM_HFIELD ||
+	    d == DIM_CURRENT));
+}
 
 const char *
 dim_unit(int dim)
@@ -75,7 +90,7 @@ unit_scale(int dim, const char *unit, double *scale)
 	for (i = 0; i < sizeof(units) / sizeof(units[0]); i++) {
 		if (strcmp(units[i].name, unit) != 0)
 			continue;
-		if (units[i].dim == dim) {
+		if (accepts(dim, units[i].dim)) {
 			*scale = units[i].scale;
 			return 0;
 		}
@@ -92,7 +107,7 @@ dim_units(int dim, char *buf, int size)
 
 	buf[0] = '\0';
 	for (i = 0; i < sizeof(units) / sizeof(units[0]) && n < size; i++)
-		if (units[i].dim == dim)
+		if (accepts(dim, units[i].dim))
 			n += snprintf(buf + n, (size_t)(size - n), "%s%s",
 			    n ? ", " : "", units[i].name);
 	return buf;
@@ -111,7 +126,8 @@ dim_of_name(const char *name)
 		{ "dp", DIM_PRESSURE }, { "t", DIM_TIME }, { "x", DIM_LENGTH },
 		{ "v", DIM_VELOCITY }, { "a", DIM_ACCEL }, { "E", DIM_FIELD },
 		{ "I", DIM_CURRENT }, { "u", DIM_VOLTAGE }, { "f", DIM_FORCE },
-		{ "alpha", DIM_PRESSURE },
+		{ "alpha", DIM_PRESSURE }, { "ri", DIM_LENGTH },
+		{ "ro", DIM_LENGTH }, { "K", DIM_CONSISTENCY },
 	};
 	size_t i;
 

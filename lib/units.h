@@ -17,12 +17,15 @@ enum dim {
 	DIM_PGRAD,	/* Pa/m */
 	DIM_TIME,	/* s */
 	DIM_DENSITY,	/* kg/m^3 */
-	DIM_FIELD,	/* kV/mm */
+	DIM_FIELD,	/* the control field: kV/mm (ER), or a unit of
+			   DIM_HFIELD or DIM_CURRENT (MR), see unit_scale() */
 	DIM_CURRENT,	/* A */
 	DIM_VOLTAGE,	/* V */
 	DIM_ENERGY,	/* J */
 	DIM_DAMPING,	/* N s/m */
 	DIM_RATE,	/* 1/s */
+	DIM_HFIELD,	/* kA/m: magnetic field strength (MR fluids) */
+	DIM_CONSISTENCY, /* Pa s^n: Herschel-Bulkley consistency */
 	DIM_COUNT_	/* number of dimensions */
 };
 
@@ -31,7 +34,10 @@ const char	*dim_unit(int dim);
 /*
  * The factor that takes a value in unit to the dimension's canonical unit.
  * Returns 0, -1 when the unit is unknown, -2 when it is a unit of another
- * dimension.
+ * dimension.  A control field (DIM_FIELD, E of tau_y = alpha E^beta)
+ * takes a unit of electric field (to kV/mm), of magnetic field strength
+ * (to kA/m) or of current (to A): alpha is fitted against whichever of
+ * them the records hold, so each keeps its own canonical unit.
  */
 int	unit_scale(int dim, const char *unit, double *scale);
 /* The dimension of a canonical column name (DESIGN.md), DIM_ONE if none */

@@ -1,0 +1,1062 @@
+/*
+ * Herschel-Bulkley flow in a concentric annulus (annulus.h; PHYSICS.md
+ * section 7).
+ *
+ * The stress.  tau(r) = -p'r/2 + C/r.  Mirrored to p' > 0 (or p' = 0,
+ * C >= 0), |tau| = tau_y where p'r^2 + 2 s tau_y r - 2C = 0, s = +-1: with
+ * D^2 = tau_y^2 + 2p'C >= 0 the plug is em <= r <= ep,
+ *   em = 2|C|/(D + tau_y),   ep = (tau_y + D)/p',
+ * (so ep - em = 2 tau_y/p' and, for C > 0, em ep = 2C/p' = r0^2, the
+ * zero of the stress: Fredrickson & Bird 1958); inside em the stress has
+ * the sign s of C, outside ep it is negative.  With D^2 < 0 (C < 0) the
+ * stress is negative everywhere and |tau| > tau_y: no plug.
+ *
+ * A sheared layer in the stress magnitude.  In each layer sigma = |tau|
+ * is monotone (its least value, for C < 0, lies in the plug), and the
+ * radius is an explicit root, r = 2|C|/(sigma + S) inside the plug and
+ * r = (sigma + S)/p' outside, S = sqrt(sigma^2 + 2p'C) = |p'r/2 + C/r|,
+ * with dr/dsigma = -r/S and +r/S.  So, with F = ((sigma - tau_y)/K)^(1/n),
+ *   integral of gamma dr over the inner layer  =  s * I,
+ *   over the outer layer                       = -I,
+ *   I = integral from tau_y to sigma_wall of F(sigma) r/S dsigma,
+ * and the same with the weight (ro^2 - r^2) for the flow rate.  The
+ * weight (sigma - tau_y)^(1/n) goes into Gauss-Jacobi rules (quad.h), so
+ * a node costs a square root and no power; r/S is analytic except at the
+ * branch points sigma^2 = -2p'C, whose distance from the edge decides the
+ * number of nodes (Bernstein ellipses) and, when the points are close
+ * (a thick annulus near its axis, a plug about to vanish), the graded
+ * panels.  The derivatives in p' and C follow under the integral sign at
+ * fixed sigma plus the moving wall end (the edge end stays at tau_y).  A
+ * layer whose edge lies outside the annulus (no plug) is the difference
+ * of two such integrals when the edge is near, else Gauss-Legendre in r
+ * with the shear rate evaluated directly.
+ *
+ * The two conditions, with u(ri) = U:
+ *   F1 = U + integral of gamma dr = u(ro) = 0,
+ *   F2 = pi ((ro^2 - ri^2) U + integral of (ro^2 - r^2) gamma dr) - Q = 0,
+ * solved by flow2.h with th = C/rm (a stress; rm = (ri + ro)/2) from the
+ * slit approximation.
+ */
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+
+#include "annulus.h"
+#include "flow2.h"
+#include "hb.h"
+#include "quad.h"
+#include "roots.h"
+#include "slit.h"
+
+#define PI		3.14159265358979323846
+#define TOL_OK		1e-12
+#define TOL_MATCH	1e-12
+/* points of the scans of the inverses */
+#define SCAN_MAX	64
+#define MAXDEPTH	48
+
+static const int sizes[ANN_NRULES] = { 4, 6, 8, 12, 16 };
+
+/* Gauss-Legendre on [0, 1] (quad_gauss_jacobi() with c = 0, symmetrised) */
+static const double gl4[4][2] = {
+	{ 0.069431844202973769, 0.17392742256872695 },
+	{ 0.33000947820757182, 0.3260725774312731 },
+	{ 0.66999052179242824, 0.3260725774312731 },
+	{ 0.93056815579702623, 0.17392742256872695 },
+};
+static const double gl6[6][2] = {
+	{ 0.033765242898423919, 0.085662246189585164 },
+	{ 0.1693953067668677, 0.1803807865240693 },
+	{ 0.38069040695840156, 0.23395696728634549 },
+	{ 0.61930959304159838, 0.23395696728634549 },
+	{ 0.83060469323313235, 0.1803807865240693 },
+	{ 0.96623475710157614, 0.085662246189585164 },
+};
+static const double gl8[8][2] = {
+	{ 0.019855071751231856, 0.050614268145188143 },
+	{ 0.10166676129318658, 0.11119051722668723 },
+	{ 0.2372337950418355, 0.15685332293894372 },
+	{ 0.40828267875217517, 0.18134189168918097 },
+	{ 0.59171732124782483, 0.18134189168918097 },
+	{ 0.7627662049581645, 0.15685332293894372 },
+	{ 0.89833323870681348, 0.11119051722668723 },
+	{ 0.9801449282487682, 0.050614268145188143 },
+};
+static const double gl12[12][2] = {
+	{ 0.0092196828766403782, 0.023587668193255786 },
+	{ 0.047941371814762546, 0.053469662997659193 },
+	{ 0.1150486629028476, 0.080039164271673152 },
+	{ 0.20634102285669131, 0.10158371336153299 },
+	{ 0.31608425050090988, 0.11674626826917742 },
+	{ 0.4373832957442656, 0.12457352290670139 },
+	{ 0.5626167042557344, 0.12457352290670139 },
+	{ 0.68391574949909018, 0.11674626826917742 },
+	{ 0.79365897714330869, 0.10158371336153299 },
+	{ 0.88495133709715246, 0.080039164271673152 },
+	{ 0.95205862818523745, 0.053469662997659193 },
+	{ 0.99078031712335957, 0.023587668193255786 },
+};
+static const double gl16[16][2] = {
+	{ 0.0052995325041749752, 0.013576229705876974 },
+	{ 0.0277124884633837, 0.031126761969323905 },
+	{ 0.067184398806084122, 0.047579255841246441 },
+	{ 0.1222977958224985, 0.062314485627766952 },
+	{ 0.19106187779867811, 0.07479799440828841 },
+	{ 0.27099161117138637, 0.084578259697501323 },
+	{ 0.35919822461037049, 0.091301707522461806 },
+	{ 0.45249374508118129, 0.094725305227534251 },
+	{ 0.54750625491881877, 0.094725305227534251 },
+	{ 0.64080177538962957, 0.091301707522461806 },
+	{ 0.72900838882861363, 0.084578259697501323 },
+	{ 0.80893812220132189, 0.07479799440828841 },
+	{ 0.87770220417750155, 0.062314485627766952 },
+	{ 0.93281560119391593, 0.047579255841246441 },
+	{ 0.9722875115366163, 0.031126761969323905 },
+	{ 0.99470046749582508, 0.013576229705876974 },
+};
+static const double (*const gl[ANN_NRULES])[2] = { gl4, gl6, gl8, gl12, gl16 };
+
+/* integrals over a range of r */
+struct acc {
+	double I0, J;		/* of gamma and (ro^2 - r^2) gamma */
+	double sI0, sJ;		/* sums of the magnitudes of the pieces */
+	double dI0[2], dJ[2];	/* d/dp', d/dC */
+};
+
+/* one canonical evaluation: p >= 0 (p = 0: C >= 0) */
+struct geo {
+	struct ann_rules *ru;
+	double c, K, ty, p, C, ro2;
+	double D2, D;
+	double sb;		/* sqrt(-2p'C) for C < 0 */
+	double zr, zi;		/* the branch point nearest to the edge, in
+				   t = sigma - tau_y */
+};
+
+struct ctx {
+	struct annulus *a;
+	double Q, rm;
+};
+
+struct pctx {
+	struct annulus a;
+	double dpdx, Q, th;
+	int bad;
+	int lnK;
+};
+
+static int	rules(struct annulus *);
+static const double (*gj(struct ann_rules *, int))[2];
+static double	rho(double, double, double, double);
+static int	pick(double);
+static double	pw(double, double);
+static void	acc_zero(struct acc *);
+static void	sig_node(const struct geo *, int, double, double, double,
+		    double *);
+static void	gl_sigma(const struct geo *, int, double, double, double,
+		    double *, int);
+static void	int_sigma(const struct geo *, int, double, double, double,
+		    double *);
+static void	gl_r(const struct geo *, double, double, struct acc *, int);
+static int	near_r(const struct geo *, double, double, double *);
+static void	layer(const struct geo *, int, double, double, double, int,
+		    struct acc *);
+static void	wall_sigma(const struct geo *, int, double, double, double,
+		    struct acc *);
+static void	flow_over(const struct geo *, double, double, struct acc *);
+static int	setup(struct annulus *, double, double, struct geo *,
+		    double *);
+static int	fn(double, double, struct flow2_eval *, void *);
+static void	mkstate(struct annulus *, double, double,
+		    struct annulus_state *);
+static void	no_flow(const struct annulus *, double,
+		    struct annulus_state *);
+static int	at_p(struct annulus *, double, double, struct annulus_state *,
+		    double *, double *);
+static double	q_of(double, void *);
+static int	scan_roots(struct pctx *, const double *, int, double,
+		    double *);
+static double	stress_scale(const struct annulus *, double, double);
+static double	gamma_at(const struct annulus *, double, double, double);
+static double	cx_rm2(const struct annulus *);
+static double	start_C(const struct annulus *, double, enum slit_type,
+		    double, double, double, double);
+
+static int
+bad_ann(const struct annulus *a)
+{
+	return !(isfinite(a->U) && a->tau_y >= 0 && isfinite(a->tau_y) &&
+	    a->K > 0 && isfinite(a->K) && a->n >= 1e-3 && a->n <= 1e3 &&
+	    a->ri > 0 && a->ro > a->ri && isfinite(a->ro));
+}
+
+int
+annulus_check(const struct annulus *a)
+{
+	return bad_ann(a) ? SLIT_EDOMAIN : SLIT_OK;
+}
+
+void
+annulus_slit(const struct annulus *a, struct hb_slit *s)
+{
+	s->U = a->U;
+	s->tau_y = a->tau_y;
+	s->K = a->K;
+	s->n = a->n;
+	s->h = a->ro - a->ri;
+	s->b = PI * (a->ri + a->ro);
+}
+
+/* the Gauss-Jacobi rule k for the material's n, made on first use */
+static const double (*gj(struct ann_rules *ru, int k))[2]
+{
+	double x[16], w[16];
+	int i;
+
+	if (!(ru->ready & (1u << k))) {
+		if (quad_gauss_jacobi(sizes[k], ru->c, x, w) != 0)
+			return NULL;
+		for (i = 0; i < sizes[k]; i++) {
+			ru->gj[k][i][0] = x[i];
+			ru->gj[k][i][1] = w[i];
+		}
+		ru->ready |= 1u << k;
+	}
+	return (const double (*)[2])ru->gj[k];
+}
+
+static int
+rules(struct annulus *a)
+{
+	double c = 1 / a->n, x[4], w[4];
+
+	if (a->rules.c == c)
+		return 0;
+	a->rules.c = c;
+	a->rules.ready = 0;
+	/* the smallest rule now, so that a bad n shows at once */
+	return quad_gauss_jacobi(sizes[0], c, x, w);
+}
+
+/* the Bernstein ellipse parameter of the point zr + i zi for [a, b] */
+static double
+rho(double a, double b, double zr, double zi)
+{
+	double wr = (2 * zr - a - b) / (b - a), wi = 2 * zi / (b - a), ae;
+
+	ae = 0.5 * (sqrt((wr - 1) * (wr - 1) + wi * wi) +
+	    sqrt((wr + 1) * (wr + 1) + wi * wi));
+	return ae + sqrt((ae - 1) * (ae + 1));
+}
+
+/*
+ * The rule for a panel of ellipse parameter r, or -1 when it must be
+ * split: m nodes when r^(2m) > e^37 (about 1e-16).
+ */
+static int
+pick(double r)
+{
+	/* exp(18.5/m) for m = 4, 6, 8, 12, 16 */
+	static const double need[ANN_NRULES] = {
+		101.98, 21.816, 10.100, 4.6712, 3.1782
+	};
+	int k;
+
+	for (k = 0; k < ANN_NRULES; k++)
+		if (r >= need[k])
+			return k;
+	return -1;
+}
+
+/* x^c, exactly x for the Bingham c = 1 */
+static double
+pw(double x, double c)
+{
+	return c == 1 ? x : pow(x, c);
+}
+
+static void
+acc_zero(struct acc *A)
+{
+	A->I0 = A->J = A->sI0 = A->sJ = 0;
+	A->dI0[0] = A->dI0[1] = A->dJ[0] = A->dJ[1] = 0;
+}
+
+/*
+ * One node sigma = tau_y + t of a layer: adds wt times r/S, (ro^2 - r^2)
+ * r/S and their derivatives in p' and C at fixed sigma into v[0..6).
+ */
+static void
+sig_node(const struct geo *g, int outer, double t, double wt, double s,
+    double *v)
+{
+	double sig = g->ty + t, S2, S, r, om, iS, iS3, drC, drp, f0, f0p, f0C,
+	    w2;
+
+	if (g->C < 0)
+		/* sigma^2 - sb^2 = (t + delta)(sigma + sb), delta = tau_y -
+		 * sb, without cancellation near the branch point */
+		S2 = (t - g->zr) * (sig + g->sb);
+	else
+		S2 = sig * sig + 2 * g->p * g->C;
+	S = sqrt(S2);
+	if (outer) {
+		r = (sig + S) / g->p;
+		om = S;
+	} else {
+		r = 2 * fabs(g->C) / (sig + S);
+		om = s * S;
+	}
+	iS = 1 / S;
+	iS3 = iS * iS * iS;
+	f0 = r * iS;
+	drC = 1 / om;
+	drp = -0.5 * r * r / om;
+	f0C = drC * iS - r * g->p * iS3;
+	f0p = drp * iS - r * g->C * iS3;
+	w2 = g->ro2 - r * r;
+	v[0] += wt * f0;
+	v[1] += wt * w2 * f0;
+	v[2] += wt * f0p;
+	v[3] += wt * f0C;
+	v[4] += wt * (w2 * f0p - 2 * r * f0 * drp);
+	v[5] += wt * (w2 * f0C - 2 * r * f0 * drC);
+}
+
+/* Gauss-Legendre panels on [a, b] of t, with the weight (t/K)^c */
+static void
+gl_sigma(const struct geo *g, int outer, double s, double a, double b,
+    double *v, int depth)
+{
+	double h, t, wt;
+	int k, i;
+
+	k = pick(rho(a, b, g->zr, g->zi));
+	if (k < 0 && depth < MAXDEPTH) {
+		gl_sigma(g, outer, s, a, 0.5 * (a + b), v, depth + 1);
+		gl_sigma(g, outer, s, 0.5 * (a + b), b, v, depth + 1);
+		return;
+	}
+	if (k < 0)
+		k = ANN_NRULES - 1;
+	h = b - a;
+	for (i = 0; i < sizes[k]; i++) {
+		t = a + h * gl[k][i][0];
+		wt = h * gl[k][i][1] * pw(t / g->K, g->c);
+		sig_node(g, outer, t, wt, s, v);
+	}
+}
+
+/*
+ * The integrals from the edge (t = 0) to t = L of (t/K)^c times r/S and
+ * the rest (v[0..6), as sig_node), FL = (L/K)^c: Gauss-Jacobi on [0, d], d the longest
+ * start panel whose ellipse clears the branch point, Gauss-Legendre
+ * panels beyond.
+ */
+static void
+int_sigma(const struct geo *g, int outer, double s, double L, double FL,
+    double *v)
+{
+	const double (*rule)[2];
+	double d = L, f, t;
+	int k, i, n;
+
+	for (i = 0; i < 6; i++)
+		v[i] = 0;
+	if (!(L > 0))
+		return;
+	for (n = 0; n < 60 && pick(rho(0, d, g->zr, g->zi)) < 0; n++)
+		d *= 0.25;
+	k = pick(rho(0, d, g->zr, g->zi));
+	if (k < 0)
+		k = ANN_NRULES - 1;
+	f = (d == L ? FL : pw(d / g->K, g->c)) * d;
+	if ((rule = gj(g->ru, k)) == NULL) {
+		v[0] = NAN;
+		return;
+	}
+	for (i = 0; i < sizes[k]; i++) {
+		t = d * rule[i][0];
+		sig_node(g, outer, t, f * rule[i][1], s, v);
+	}
+	if (d < L)
+		gl_sigma(g, outer, s, d, L, v, 0);
+}
+
+/*
+ * The nearest singular point of the direct integrand in r (r = 0, and
+ * the four roots of |tau| = tau_y, complex when D^2 < 0) for the panel
+ * [a, b]: its rho.
+ */
+static int
+near_r(const struct geo *g, double a, double b, double *rr)
+{
+	double r = rho(a, b, 0, 0), x, im, re, q;
+	int s;
+
+	if (g->p > 0) {
+		for (s = -1; s <= 1; s += 2) {
+			re = s * g->ty / g->p;
+			if (g->D2 >= 0) {
+				im = 0;
+				for (q = -1; q <= 1; q += 2) {
+					x = rho(a, b, re + q * g->D / g->p, 0);
+					if (x < r)
+						r = x;
+				}
+			} else {
+				im = sqrt(-g->D2) / g->p;
+				x = rho(a, b, re, im);
+				if (x < r)
+					r = x;
+			}
+		}
+	} else if (g->ty > 0) {
+		x = rho(a, b, g->C / g->ty, 0);
+		if (x < r)
+			r = x;
+	}
+	*rr = r;
+	return 0;
+}
+
+/* Gauss-Legendre in r over [a, b], the shear rate evaluated directly */
+static void
+gl_r(const struct geo *g, double a, double b, struct acc *A, int depth)
+{
+	double rr, h, r, wt, tau, ex, F, gam, dg, w2;
+	int k, i;
+
+	near_r(g, a, b, &rr);
+	k = pick(rr);
+	if (k < 0 && depth < MAXDEPTH) {
+		gl_r(g, a, 0.5 * (a + b), A, depth + 1);
+		gl_r(g, 0.5 * (a + b), b, A, depth + 1);
+		return;
+	}
+	if (k < 0)
+		k = ANN_NRULES - 1;
+	h = b - a;
+	for (i = 0; i < sizes[k]; i++) {
+		r = a + h * gl[k][i][0];
+		wt = h * gl[k][i][1];
+		tau = -0.5 * g->p * r + g->C / r;
+		ex = fabs(tau) - g->ty;
+		if (!(ex > 0))
+			continue;
+		F = pw(ex / g->K, g->c);
+		gam = tau > 0 ? F : -F;
+		dg = g->c * F / ex;	/* d gamma/d tau */
+		w2 = g->ro2 - r * r;
+		A->I0 += wt * gam;
+		A->J += wt * w2 * gam;
+		A->sI0 += wt * F;
+		A->sJ += wt * fabs(w2) * F;
+		A->dI0[0] += wt * dg * -0.5 * r;
+		A->dI0[1] += wt * dg / r;
+		A->dJ[0] += wt * w2 * dg * -0.5 * r;
+		A->dJ[1] += wt * w2 * dg / r;
+	}
+}
+
+/*
+ * The integral from the edge to the wall (or the point) rw of a layer,
+ * times sgn, with the derivative terms of the moving end: F(sigma_w)
+ * (r/S)(rw) d sigma_w/dx.
+ */
+static void
+wall_sigma(const struct geo *g, int outer, double s, double rw, double sgn,
+    struct acc *A)
+{
+	double v[6], tau, sw, L, Fw, Sw, f0, w2, sc;
+
+	tau = -0.5 * g->p * rw + g->C / rw;
+	sw = s * tau;
+	L = sw - g->ty;
+	if (!(L > 0))
+		return;
+	Fw = pw(L / g->K, g->c);
+	int_sigma(g, outer, s, L, Fw, v);
+	Sw = fabs(0.5 * g->p * rw + g->C / rw);
+	f0 = rw / Sw;
+	w2 = g->ro2 - rw * rw;
+	A->I0 += sgn * v[0];
+	A->J += sgn * v[1];
+	A->sI0 += fabs(v[0]);
+	A->sJ += fabs(v[1]);
+	/* d sigma_w/dp' = -s rw/2, d sigma_w/dC = s/rw */
+	sc = sgn * Fw * f0;
+	A->dI0[0] += sgn * v[2] + sc * -0.5 * s * rw;
+	A->dI0[1] += sgn * v[3] + sc * s / rw;
+	A->dJ[0] += sgn * v[4] + sc * w2 * -0.5 * s * rw;
+	A->dJ[1] += sgn * v[5] + sc * w2 * s / rw;
+}
+
+/*
+ * A layer over [ra, rb] whose plug edge is e (inner layer: e >= rb, outer
+ * layer: e <= ra); real: the edge is the end of the range.
+ */
+static void
+layer(const struct geo *g, int outer, double ra, double rb, double e,
+    int real, struct acc *A)
+{
+	double s, sgn, near, far;
+	struct acc B;
+
+	s = outer ? -1 : (g->C > 0 ? 1 : -1);
+	sgn = outer ? -1 : s;
+	if (real) {
+		wall_sigma(g, outer, s, outer ? rb : ra, sgn, A);
+		return;
+	}
+	near = outer ? ra : rb;
+	far = outer ? rb : ra;
+	if (isfinite(e) && fabs(e - near) <= rb - ra) {
+		/* the edge is near: the layer from the edge to the far end
+		 * less the part beyond the near end */
+		wall_sigma(g, outer, s, far, sgn, A);
+		acc_zero(&B);
+		wall_sigma(g, outer, s, near, sgn, &B);
+		A->I0 -= B.I0;
+		A->J -= B.J;
+		A->sI0 += B.sI0;
+		A->sJ += B.sJ;
+		A->dI0[0] -= B.dI0[0];
+		A->dI0[1] -= B.dI0[1];
+		A->dJ[0] -= B.dJ[0];
+		A->dJ[1] -= B.dJ[1];
+		return;
+	}
+	gl_r(g, ra, rb, A, 0);
+}
+
+/* all the layers within [ra, rb] */
+static void
+flow_over(const struct geo *g, double ra, double rb, struct acc *A)
+{
+	double em, ep;
+
+	acc_zero(A);
+	if (!(rb > ra) || (g->p == 0 && g->C == 0))
+		return;
+	if (g->D2 < 0) {
+		gl_r(g, ra, rb, A, 0);
+		return;
+	}
+	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
+	ep = g->p > 0 ? (g->ty + g->D) / g->p : INFINITY;
+	if (em > ra)
+		layer(g, 0, ra, em < rb ? em : rb, em, em <= rb, A);
+	if (ep < rb)
+		layer(g, 1, ep > ra ? ep : ra, rb, ep, ep >= ra, A);
+}
+
+/* the canonical geometry of (p', C); *m = -1 when mirrored */
+static int
+setup(struct annulus *a, double p, double C, struct geo *g, double *m)
+{
+	double sb;
+
+	if (rules(a) != 0 || !isfinite(p) || !isfinite(C))
+		return -1;
+	*m = p < 0 || (p == 0 && C < 0) ? -1 : 1;
+	g->ru = &a->rules;
+	g->c = 1 / a->n;
+	g->K = a->K;
+	g->ty = a->tau_y;
+	g->p = *m * p;
+	g->C = *m * C;
+	g->ro2 = a->ro * a->ro;
+	g->D2 = g->ty * g->ty + 2 * g->p * g->C;
+	g->D = g->D2 >= 0 ? sqrt(g->D2) : NAN;
+	g->sb = 0;
+	if (g->C > 0 || g->p == 0) {
+		g->zr = -g->ty;
+		g->zi = sqrt(2 * g->p * g->C);
+	} else {
+		/* the real branch point sb = sqrt(-2p'C) < tau_y: t = -delta,
+		 * delta = tau_y - sb = D^2/(tau_y + sb) */
+		sb = g->sb = sqrt(-2 * g->p * g->C);
+		g->zr = g->D2 >= 0 ? -g->D2 / (g->ty + sb) : 0;
+		g->zi = 0;
+	}
+	return 0;
+}
+
+static int
+fn(double p, double th, struct flow2_eval *ev, void *v)
+{
+	struct ctx *cx = v;
+	struct annulus *a = cx->a;
+	struct geo g;
+	struct acc A;
+	double m, C = th * cx->rm, ri = a->ri, ro = a->ro, dC, A2;
+
+	if (setup(a, p, C, &g, &m) != 0)
+		return -1;
+	flow_over(&g, ri, ro, &A);
+	A2 = (ro - ri) * (ro + ri);
+	ev->F1 = a->U + m * A.I0;
+	ev->F2 = PI * (A2 * a->U + m * A.J) - cx->Q;
+	ev->J[0][0] = A.dI0[0];
+	ev->J[0][1] = A.dI0[1] * cx->rm;
+	ev->J[1][0] = PI * A.dJ[0];
+	ev->J[1][1] = PI * A.dJ[1] * cx->rm;
+	/* the rounding of p' and C (stresses near tau_y) */
+	dC = fabs(p) * ro * ro / 2 + fabs(C) + a->tau_y * ro;
+	ev->s1 = fabs(a->U) + A.sI0 + fabs(A.dI0[0] * p) + fabs(A.dI0[1]) * dC;
+	ev->s2 = fabs(cx->Q) + PI * (A2 * fabs(a->U) + A.sJ) +
+	    PI * (fabs(A.dJ[0] * p) + fabs(A.dJ[1]) * dC);
+	if (!(ev->s1 > 0))
+		ev->s1 = DBL_MIN;
+	if (!(ev->s2 > 0))
+		ev->s2 = DBL_MIN;
+	return isfinite(ev->F1) && isfinite(ev->F2) ? 0 : -1;
+}
+
+static double
+gamma_at(const struct annulus *a, double p, double C, double r)
+{
+	double tau = -0.5 * p * r + C / r, ex = fabs(tau) - a->tau_y, F;
+
+	if (!(ex > 0))
+		return 0;
+	F = pw(ex / a->K, 1 / a->n);
+	return tau > 0 ? F : -F;
+}
+
+static void
+no_flow(const struct annulus *a, double dpdx, struct annulus_state *st)
+{
+	st->type = SLIT_NO_FLOW;
+	st->dpdx = a->tau_y == 0 && isnan(dpdx) ? 0 : dpdx;
+	st->C = a->tau_y == 0 ? 0 : NAN;
+	st->tau_wi = st->tau_wo = a->tau_y == 0 ? 0 : NAN;
+	st->r1 = a->ri;
+	st->r2 = a->ro;
+	st->gamma_wi = st->gamma_wo = 0;
+}
+
+static void
+mkstate(struct annulus *a, double p, double C, struct annulus_state *st)
+{
+	struct geo g;
+	double m, em, ep, ri = a->ri, ro = a->ro;
+
+	st->dpdx = p;
+	st->C = C;
+	st->tau_wi = -0.5 * p * ri + C / ri;
+	st->tau_wo = 0.5 * p * ro - C / ro;
+	st->gamma_wi = gamma_at(a, p, C, ri);
+	st->gamma_wo = gamma_at(a, p, C, ro);
+	if (setup(a, p, C, &g, &m) != 0 || a->tau_y == 0 || g.D2 < 0 ||
+	    (g.p == 0 && g.C == 0)) {
+		st->type = SLIT_NO_PLUG;
+		st->r1 = st->r2 = NAN;
+		if (g.p == 0 && g.C == 0 && a->tau_y > 0)
+			no_flow(a, p, st);
+		return;
+	}
+	em = g.C == 0 ? 0 : 2 * fabs(g.C) / (g.D + g.ty);
+	ep = g.p > 0 ? (g.ty + g.D) / g.p : INFINITY;
+	if (em >= ro || ep <= ri) {
+		st->type = SLIT_NO_PLUG;
+		st->r1 = st->r2 = NAN;
+		return;
+	}
+	st->r1 = em > ri ? em : ri;
+	st->r2 = ep < ro ? ep : ro;
+	if (em > ri && ep < ro)
+		st->type = SLIT_PLUG_DETACHED;
+	else if (ep < ro)
+		st->type = SLIT_PLUG_AT_MOVING_WALL;
+	else if (em > ri)
+		st->type = SLIT_PLUG_AT_FIXED_WALL;
+	else
+		no_flow(a, p, st);
+}
+
+int
+annulus_dpdx(struct annulus *a, double Q, struct annulus_state *st)
+{
+	return annulus_dpdx_slit(a, Q, st, NULL);
+}
+
+/* rm^2 of the mid radius */
+static double
+cx_rm2(const struct annulus *a)
+{
+	double rm = 0.5 * (a->ri + a->ro);
+
+	return rm * rm;
+}
+
+/*
+ * The start for C from the slit approximation's state (y from the outer
+ * wall): a plug on a wall puts the edge of the sheared layer where the
+ * slit has it, a detached plug its middle, no plug the mean of the two
+ * wall stresses.
+ */
+static double
+start_C(const struct annulus *a, double p, enum slit_type type, double y1,
+    double y2, double tw0, double twh)
+{
+	double ro = a->ro, ri = a->ri, T = p < 0 ? -a->tau_y : a->tau_y, c1,
+	    c2;
+
+	/* tau = -p'r/2 + C/r is +-tau_y at the slit's edges, r = ro - y */
+	c1 = (ro - y2) * (T + 0.5 * p * (ro - y2));
+	c2 = (ro - y1) * (-T + 0.5 * p * (ro - y1));
+	switch (type) {
+	case SLIT_PLUG_AT_FIXED_WALL:
+		return c1;
+	case SLIT_PLUG_AT_MOVING_WALL:
+		return c2;
+	case SLIT_PLUG_DETACHED:
+		return 0.5 * (c1 + c2);
+	default:
+		return 0.5 * (ro * (0.5 * p * ro - tw0) + ri * (twh + 0.5 * p *
+		    ri));
+	}
+}
+
+int
+annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
+    double *dpdx_slit)
+{
+	struct hb_slit hs;
+	struct hb_state hst;
+	struct slit bs;
+	struct slit_state bst;
+	struct flow2_eval ev;
+	struct ctx cx;
+	double p0 = NAN, C0 = NAN, g, S, ps, ts, p, th, ro = a->ro;
+	int r;
+
+	if (dpdx_slit != NULL)
+		*dpdx_slit = NAN;
+	if (bad_ann(a) || !isfinite(Q) || rules(a) != 0)
+		return SLIT_EDOMAIN;
+	/* the slit approximation: the start, and a result of its own */
+	annulus_slit(a, &hs);
+	if (a->n == 1) {
+		bs.U = hs.U;
+		bs.tau_y = hs.tau_y;
+		bs.eta = hs.K;
+		bs.h = hs.h;
+		bs.b = hs.b;
+		r = slit_dpdx(&bs, Q, &bst);
+		if (r == SLIT_OK) {
+			p0 = bst.dpdx;
+			C0 = start_C(a, p0, bst.type, bst.y1, bst.y2,
+			    bst.tau_w0, bst.tau_wh);
+		}
+	} else {
+		r = hb_dpdx(&hs, Q, &hst);
+		if (r == SLIT_OK) {
+			p0 = hst.dpdx;
+			C0 = start_C(a, p0, hst.type, hst.y1, hst.y2,
+			    hst.tau_w0, hst.tau_wh);
+		}
+	}
+	if (dpdx_slit != NULL)
+		*dpdx_slit = p0;
+	if (Q == 0 && a->U == 0) {
+		no_flow(a, NAN, st);
+		return SLIT_OK;
+	}
+	S = 0.5 * hs.b * hs.h * hs.U;
+	g = 6 * fabs(Q - S) / (hs.b * hs.h * hs.h) + fabs(hs.U) / hs.h;
+	ts = a->tau_y + a->K * pow(g, a->n);
+	if (!isfinite(p0) || !isfinite(C0)) {
+		p0 = 2 * ts / hs.h;
+		C0 = 0.5 * p0 * cx_rm2(a);
+	}
+	ps = fabs(p0) + 2 * ts / hs.h;
+	if (!(ts > 0) || !isfinite(ts))
+		ts = ps = 1;
+	cx.a = a;
+	cx.Q = Q;
+	cx.rm = 0.5 * (a->ri + ro);
+	th = C0 / cx.rm;
+	/* the residual is that of the last evaluation, at the solution */
+	if (flow2_solve(fn, &cx, p0, th, ps, ts, &p, &th, &ev) != FLOW2_OK ||
+	    !(flow2_resid(&ev) <= TOL_OK)) {
+		if (flow2_solve_nested(fn, &cx, p0, C0 / cx.rm, ps, ts, &p,
+		    &th, &ev) != FLOW2_OK ||
+		    !(flow2_resid(&ev) <= TOL_OK))
+			return SLIT_ENOCONV;
+	}
+	mkstate(a, p, th * cx.rm, st);
+	return SLIT_OK;
+}
+
+double
+annulus_residual(struct annulus *a, double Q, const struct annulus_state *st)
+{
+	struct flow2_eval ev;
+	struct annulus_state chk;
+	struct ctx cx;
+
+	if (isnan(Q) || isnan(a->U))
+		return NAN;
+	if (st->type == SLIT_NO_FLOW)
+		return Q == 0 && a->U == 0 ? 0 : INFINITY;
+	cx.a = a;
+	cx.Q = Q;
+	cx.rm = 0.5 * (a->ri + a->ro);
+	if (fn(st->dpdx, st->C / cx.rm, &ev, &cx) != 0)
+		return INFINITY;
+	mkstate(a, st->dpdx, st->C, &chk);
+	if (chk.type != st->type)
+		return INFINITY;
+	return flow2_resid(&ev);
+}
+
+/* the state at a given p' and its flow rate */
+static int
+at_p(struct annulus *a, double p, double th0, struct annulus_state *st,
+    double *Q, double *th)
+{
+	struct flow2_eval ev;
+	struct ctx cx;
+	double ts, t, h = a->ro - a->ri;
+
+	if (p == 0 && a->U == 0) {
+		no_flow(a, 0, st);
+		*Q = 0;
+		return 0;
+	}
+	cx.a = a;
+	cx.Q = 0;
+	cx.rm = 0.5 * (a->ri + a->ro);
+	ts = fabs(p) * h / 2 + a->tau_y + a->K * pow(fabs(a->U) / h, a->n);
+	if (!(ts > 0) || !isfinite(ts))
+		ts = 1;
+	if (isnan(th0))
+		/* the zero of the stress mid-gap */
+		th0 = 0.5 * p * cx.rm;
+	if (flow2_solve_th(fn, &cx, p, th0, ts, &t, &ev) != FLOW2_OK)
+		return -1;
+	if (th != NULL)
+		*th = t;
+	*Q = ev.F2;
+	mkstate(a, p, t * cx.rm, st);
+	if (st->type == SLIT_NO_FLOW || (a->U == 0 && ev.F2 == 0 &&
+	    a->tau_y > 0)) {
+		no_flow(a, p, st);
+		*Q = 0;
+	}
+	return 0;
+}
+
+int
+annulus_solve_Q(struct annulus *a, double dpdx, double *Q,
+    struct annulus_state *st)
+{
+	*Q = NAN;
+	if (bad_ann(a) || !isfinite(dpdx) || rules(a) != 0)
+		return SLIT_EDOMAIN;
+	if (at_p(a, dpdx, NAN, st, Q, NULL) != 0)
+		return SLIT_ENOCONV;
+	return SLIT_OK;
+}
+
+static double
+q_of(double x, void *v)
+{
+	struct pctx *pc = v;
+	struct annulus_state st;
+	double Q, th;
+
+	if (pc->lnK)
+		pc->a.K = exp(x);
+	else
+		pc->a.tau_y = x;
+	if (at_p(&pc->a, pc->dpdx, pc->th, &st, &Q, &th) != 0) {
+		pc->bad = 1;
+		return NAN;
+	}
+	if (st.type != SLIT_NO_FLOW)
+		pc->th = th;
+	return Q - pc->Q;
+}
+
+/*
+ * The roots of f = Q(x) - Q over a grid of the unknown (x[0..nx), in
+ * the variable q_of() takes), each refined by Brent.  In the annulus the
+ * flow need not be monotone in tau_y or K (with a sliding wall a plug on
+ * the fixed wall gives way, as the yield stress falls or the consistency
+ * grows, to a detached one that carries less), so a measured p' can fit
+ * two values: all are found (up to the grid's resolution) and the least
+ * is returned.  SLIT_OK with one root, SLIT_ENOTUNIQUE with several or
+ * with a range of x over which f is zero to TOL_MATCH, SLIT_ELOW when the
+ * flow is above every f (the pressure too weak for it), SLIT_EHIGH below.
+ */
+static int
+scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
+{
+	double f[SCAN_MAX], r, fmax = -INFINITY;
+	int i, nroot = 0, flat = 0;
+
+	*root = NAN;
+	for (i = 0; i < nx; i++) {
+		pc->th = NAN;
+		f[i] = q_of(x[i], pc);
+		if (pc->bad)
+			return SLIT_ENOCONV;
+		if (f[i] > fmax)
+			fmax = f[i];
+		if (fabs(f[i]) <= sc) {
+			if (i > 0 && fabs(f[i - 1]) <= sc)
+				flat = 1;
+			if (nroot++ == 0)
+				*root = x[i];
+			continue;
+		}
+		if (i == 0 || fabs(f[i - 1]) <= sc || (f[i] > 0) == (f[i - 1] >
+		    0))
+			continue;
+		pc->th = NAN;
+		if (root_brent_fab(q_of, pc, x[i - 1], f[i - 1], x[i], f[i], 0,
+		    200, &r) != ROOT_OK || pc->bad)
+			return SLIT_ENOCONV;
+		if (nroot++ == 0)
+			*root = r;
+	}
+	if (nroot == 0)
+		return fmax < 0 ? SLIT_ELOW : SLIT_EHIGH;
+	return nroot > 1 || flat ? SLIT_ENOTUNIQUE : SLIT_OK;
+}
+
+/* a stress scale of the flow at p' */
+static double
+stress_scale(const struct annulus *a, double p, double K)
+{
+	double h = a->ro - a->ri, g = fabs(a->U) / h, t;
+
+	t = fabs(p) * h / 2 + (g > 0 ? K * pow(g, a->n) : 0);
+	return t > 0 && isfinite(t) ? t : 1;
+}
+
+/*
+ * tau_y from Q and p': scan_roots() over 0 and a geometric grid of
+ * yield stresses (factors of 2 about the flow's stress scale).
+ */
+int
+annulus_solve_tau_y(struct annulus *a, double Q, double dpdx, double *tau_y,
+    struct annulus_state *st)
+{
+	struct pctx pc;
+	double x[SCAN_MAX], t0, sc, Qd, r;
+	int i, nx = 0, e;
+
+	*tau_y = NAN;
+	pc.a = *a;
+	pc.a.tau_y = 0;
+	if (bad_ann(&pc.a) || !isfinite(Q) || !isfinite(dpdx) ||
+	    rules(&pc.a) != 0)
+		return SLIT_EDOMAIN;
+	pc.dpdx = dpdx;
+	pc.Q = Q;
+	pc.bad = 0;
+	pc.lnK = 0;
+	t0 = stress_scale(a, dpdx, a->K);
+	x[nx++] = 0;
+	for (i = -40; i <= 12; i++)
+		x[nx++] = t0 * pow(2, i);
+	sc = TOL_MATCH * (fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) *
+	    fabs(a->U));
+	e = scan_roots(&pc, x, nx, sc, &r);
+	if (dpdx < 0 && (e == SLIT_ELOW || e == SLIT_EHIGH))
+		e = e == SLIT_ELOW ? SLIT_EHIGH : SLIT_ELOW;
+	if (e != SLIT_OK && e != SLIT_ENOTUNIQUE)
+		return e;
+	*tau_y = a->tau_y = r;
+	if (annulus_solve_Q(a, dpdx, &Qd, st) != SLIT_OK)
+		return SLIT_ENOCONV;
+	if (st->type == SLIT_NO_FLOW)
+		return SLIT_ENOTUNIQUE;
+	return e;
+}
+
+/* K (eta) from Q and p': scan_roots() in ln K, factors of 4 */
+int
+annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
+    struct annulus_state *st)
+{
+	struct pctx pc;
+	double x[SCAN_MAX], g, k0, sc, Qd, r;
+	int i, nx = 0, e;
+
+	*K = NAN;
+	pc.a = *a;
+	pc.a.K = 1;
+	if (bad_ann(&pc.a) || !isfinite(Q) || !isfinite(dpdx) ||
+	    rules(&pc.a) != 0)
+		return SLIT_EDOMAIN;
+	pc.dpdx = dpdx;
+	pc.Q = Q;
+	pc.bad = 0;
+	pc.lnK = 1;
+	/* the consistency whose stress at the nominal shear rate is the
+	 * pressure's over the gap */
+	g = fabs(Q) / (PI * (a->ro + a->ri) * (a->ro - a->ri) * (a->ro -
+	    a->ri)) + fabs(a->U) / (a->ro - a->ri);
+	k0 = (fabs(dpdx) * (a->ro - a->ri) / 2 + a->tau_y) / pow(g > 0 ? g :
+	    1, a->n);
+	if (!(k0 > 0 && isfinite(k0)))
+		k0 = 1;
+	for (i = -30; i <= 30; i++)
+		x[nx++] = log(k0) + i * 1.3862943611198906;
+	sc = TOL_MATCH * (fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) *
+	    fabs(a->U));
+	e = scan_roots(&pc, x, nx, sc, &r);
+	if (dpdx < 0 && (e == SLIT_ELOW || e == SLIT_EHIGH))
+		e = e == SLIT_ELOW ? SLIT_EHIGH : SLIT_ELOW;
+	if (e != SLIT_OK && e != SLIT_ENOTUNIQUE)
+		return e;
+	*K = a->K = exp(r);
+	if (annulus_solve_Q(a, dpdx, &Qd, st) != SLIT_OK)
+		return SLIT_ENOCONV;
+	return e;
+}
+
+void
+annulus_profile_at(struct annulus *a, const struct annulus_state *st,
+    double r, double *u, double *tau, double *gamma)
+{
+	struct geo g;
+	struct acc A;
+	double m, uu, tt, gg;
+
+	if (!(r >= a->ri && r <= a->ro)) {
+		uu = tt = gg = NAN;
+		goto out;
+	}
+	if (st->type == SLIT_NO_FLOW) {
+		uu = gg = 0;
+		tt = -0.5 * st->dpdx * r + st->C / r;
+		goto out;
+	}
+	tt = -0.5 * st->dpdx * r + st->C / r;
+	gg = gamma_at(a, st->dpdx, st->C, r);
+	if (setup(a, st->dpdx, st->C, &g, &m) != 0) {
+		uu = NAN;
+		goto out;
+	}
+	if (r - a->ri <= a->ro - r) {
+		flow_over(&g, a->ri, r, &A);
+		uu = a->U + m * A.I0;
+	} else {
+		flow_over(&g, r, a->ro, &A);
+		uu = -m * A.I0;
+	}
+out:
+	if (u != NULL)
+		*u = uu;
+	if (tau != NULL)
+		*tau = tt;
+	if (gamma != NULL)
+		*gamma = gg;
+}

@@ -1,0 +1,102 @@
+/*
+ * Steady axial flow of a Herschel-Bulkley material (Bingham: n = 1,
+ * K = eta; Newtonian: tau_y = 0 as well) through a concentric annulus
+ * ri < r < ro (PHYSICS.md section 7; the dissertation's 7.3.1): the outer
+ * wall is fixed, the inner wall (a piston, or the core of an annular
+ * valve) slides at U along +x, flow rate Q along +x, p' = -dp/dx.  Every
+ * function is exact to near machine precision for any signs of Q, U and
+ * p', any tau_y >= 0, K > 0, n > 0, and every profile type, sliding wall
+ * included.  Plain functions on numbers: no I/O, no global state (the
+ * quadrature rules for the material's n live in the struct).  SI units.
+ *
+ * Conventions (as slit.h, with the outer wall as the fixed wall y = 0 and
+ * the inner wall as the sliding wall y = h):
+ *  - The momentum balance gives tau(r) = -p' r/2 + C/r for the stress
+ *    tau = tau_rx, with du/dr = gamma; the state keeps C (Pa m).
+ *  - tau_wi = tau(ri) and tau_wo = -tau(ro) are the stresses of the fluid
+ *    on the inner and the outer wall along +x: both positive in pressure
+ *    driven flow.
+ *  - r1 <= r2 are the plug edges (radii), clipped to [ri, ro]; r2 = ro is
+ *    a plug on the fixed (outer) wall, r1 = ri a plug on the moving
+ *    (inner) wall.  Types and their names are those of slit.h.  With
+ *    C < 0 the stress keeps one sign and the plug sits around the radius
+ *    where |tau| is least; the types are the same.
+ *  - Return codes are slit.h's SLIT_*.
+ *
+ * The method.  For given (p', C) the shear rate is known everywhere, and
+ * each sheared layer is integrated in the stress magnitude s = |tau| from
+ * its plug edge, where the integrand is (s - tau_y)^(1/n) times a smooth
+ * function of s: Gauss-Jacobi rules with that weight (quad.h), graded
+ * panels where the smooth factor has a near singularity, Gauss-Legendre in
+ * r where there is no edge.  Newton on (p', C) from the slit approximation
+ * (flow2.h) gives the state; the result is verified.
+ */
+#ifndef ERKIT_ANNULUS_H
+#define ERKIT_ANNULUS_H
+
+#include "hb.h"
+#include "slit.h"
+
+#define ANN_NRULES	5
+
+/* quadrature rules for one n (filled on first use) */
+struct ann_rules {
+	double c;		/* 1/n of the rules; 0 before the first use */
+	unsigned ready;		/* which of gj[] are made */
+	double gj[ANN_NRULES][16][2];	/* Gauss-Jacobi x^c on [0, 1] */
+};
+
+struct annulus {
+	double U;	/* speed of the inner wall along +x, m/s */
+	double tau_y;	/* yield stress, Pa, >= 0 */
+	double K;	/* consistency, Pa s^n (eta for Bingham), > 0 */
+	double n;	/* flow index, > 0 (1: Bingham) */
+	double ri, ro;	/* inner and outer radius, m, 0 < ri < ro */
+	struct ann_rules rules;	/* zero-initialise; the library fills it */
+};
+
+struct annulus_state {
+	enum slit_type type;
+	double dpdx;	/* p', Pa/m (NAN: not determined, no flow) */
+	double C;	/* tau(r) = -p' r/2 + C/r, Pa m (NAN: no flow) */
+	double tau_wi, tau_wo;	/* wall stresses along +x, Pa */
+	double r1, r2;	/* plug edges, m (NAN: no plug; ri, ro: no flow) */
+	double gamma_wi, gamma_wo;	/* du/dr at the walls, 1/s */
+};
+
+/* SLIT_OK if physical: finite, 0 < ri < ro, K > 0, 1e-3 <= n <= 1e3,
+ * tau_y >= 0 */
+int	annulus_check(const struct annulus *);
+
+/*
+ * Forward: p' and the state for flow rate Q, m^3/s.  The _slit form also
+ * gives the slit approximation's p' (hb_dpdx(), or slit_dpdx() for
+ * n = 1, on annulus_slit()), which is the start of the solve; NULL: not
+ * wanted.
+ */
+int	annulus_dpdx(struct annulus *, double Q, struct annulus_state *);
+int	annulus_dpdx_slit(struct annulus *, double Q, struct annulus_state *,
+	    double *dpdx_slit);
+
+/* the inverses, as hb.h (there is no ENOTUNIQUE for tau_y in the annulus
+ * except no flow: the curvature makes every sheared layer feel tau_y) */
+int	annulus_solve_Q(struct annulus *, double dpdx, double *Q,
+	    struct annulus_state *);
+int	annulus_solve_tau_y(struct annulus *, double Q, double dpdx,
+	    double *tau_y, struct annulus_state *);
+int	annulus_solve_K(struct annulus *, double Q, double dpdx, double *K,
+	    struct annulus_state *);
+
+/* velocity, stress tau(r) and du/dr at ri <= r <= ro; NAN outside */
+void	annulus_profile_at(struct annulus *, const struct annulus_state *,
+	    double r, double *u, double *tau, double *gamma);
+
+/* largest relative residual of u(ro) = 0 and of Q (and the type) */
+double	annulus_residual(struct annulus *, double Q,
+	    const struct annulus_state *);
+
+/* the slit approximation of the annulus: h = ro - ri, b = pi (ri + ro),
+ * the inner wall as the sliding wall */
+void	annulus_slit(const struct annulus *, struct hb_slit *);
+
+#endif

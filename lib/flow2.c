@@ -1,0 +1,249 @@
+/*
+ * Two-unknown steady flows (flow2.h).  The fast route is Newton on
+ * (p, th) with the exact Jacobian the problem supplies, halving the step
+ * until the scaled residual falls; it starts from an estimate that the
+ * callers make close (the Bingham slit, or the slit approximation of an
+ * annulus), and usually converges in 3-6 steps.  The safe route uses only
+ * the monotonicity the problems guarantee: for each p the velocity
+ * condition has one root in th (bracketed Newton), and the flow rate
+ * along those roots increases with p (Brent).
+ */
+#include <float.h>
+#include <math.h>
+
+#include "flow2.h"
+#include "roots.h"
+
+/* a residual at the level of rounding */
+#define RES_DONE	4e-16
+/* when Newton stalls below this, the rounding floor has been reached */
+#define RES_STALL	1e-13
+
+struct nest {
+	flow2_fn fn;
+	void *arg;
+	double th, thscale;
+	struct flow2_eval ev;
+	int bad;
+};
+
+static double	nest_g(double, void *);
+
+double
+flow2_resid(const struct flow2_eval *ev)
+{
+	double a = fabs(ev->F1) / ev->s1, b = fabs(ev->F2) / ev->s2;
+
+	if (isnan(a) || isnan(b))
+		return NAN;
+	return a > b ? a : b;
+}
+
+int
+flow2_solve_th(flow2_fn fn, void *arg, double p, double th0, double thscale,
+    double *th, struct flow2_eval *ev)
+{
+	struct flow2_eval e;
+	double lo, hi, x, xn, step, d;
+	int n, dir;
+
+	if (fn(p, th0, ev, arg) != 0 || isnan(ev->F1))
+		return FLOW2_FAIL;
+	*th = th0;
+	if (ev->F1 == 0)
+		return FLOW2_OK;
+	/* a bracket [lo, hi] with F1(lo) < 0 < F1(hi) */
+	dir = ev->F1 < 0 ? 1 : -1;
+	lo = hi = th0;
+	e = *ev;
+	step = thscale;
+	for (n = 0; n < 2100; n++) {
+		x = th0 + dir * step;
+		if (!isfinite(x) || fn(p, x, &e, arg) != 0 || isnan(e.F1))
+			return FLOW2_FAIL;
+		if (e.F1 == 0) {
+			*th = x;
+			*ev = e;
+			return FLOW2_OK;
+		}
+		if ((e.F1 > 0) == (dir > 0))
+			break;
+		if (dir > 0)
+			lo = x;
+		else
+			hi = x;
+		step *= 2;
+	}
+	if (n == 2100)
+		return FLOW2_FAIL;
+	if (dir > 0)
+		hi = x;
+	else
+		lo = x;
+	/* start from the end with the smaller residual */
+	if (fabs(e.F1) > fabs(ev->F1)) {
+		x = *th;
+		e = *ev;
+	}
+	for (n = 0; n < 400; n++) {
+		d = e.J[0][1];
+		xn = d > 0 ? x - e.F1 / d : 0.5 * (lo + hi);
+		if (!(xn > lo && xn < hi))
+			xn = 0.5 * (lo + hi);
+		step = xn - x;
+		x = xn;
+		if (fn(p, x, &e, arg) != 0 || isnan(e.F1))
+			return FLOW2_FAIL;
+		if (e.F1 == 0 || fabs(e.F1) <= 0.5 * DBL_EPSILON * e.s1)
+			break;
+		if (e.F1 < 0)
+			lo = x;
+		else
+			hi = x;
+		if (fabs(step) <= 2 * DBL_EPSILON * fabs(x) ||
+		    hi - lo <= 2 * DBL_EPSILON * (fabs(lo) + fabs(hi)))
+			break;
+	}
+	*th = x;
+	*ev = e;
+	return FLOW2_OK;
+}
+
+int
+flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
+    double thscale, double *p, double *th, struct flow2_eval *ev)
+{
+	struct flow2_eval e, en;
+	double x0 = p0, x1 = th0, det, d0, d1, lam, r, rn;
+	int it, k, ok;
+
+	if (fn(x0, x1, &e, arg) != 0 || isnan(flow2_resid(&e)))
+		goto nested;
+	r = flow2_resid(&e);
+	for (it = 0; it < 60; it++) {
+		if (r <= RES_DONE)
+			break;
+		det = e.J[0][0] * e.J[1][1] - e.J[0][1] * e.J[1][0];
+		if (!(isfinite(det) && det != 0))
+			goto nested;
+		d0 = (-e.F1 * e.J[1][1] + e.F2 * e.J[0][1]) / det;
+		d1 = (-e.F2 * e.J[0][0] + e.F1 * e.J[1][0]) / det;
+		if (!(isfinite(d0) && isfinite(d1)))
+			goto nested;
+		ok = 0;
+		for (lam = 1, k = 0; k < 40; k++, lam *= 0.5) {
+			if (fn(x0 + lam * d0, x1 + lam * d1, &en, arg) != 0)
+				continue;
+			rn = flow2_resid(&en);
+			if (rn < r || rn <= RES_DONE) {
+				ok = 1;
+				break;
+			}
+		}
+		if (!ok) {
+			if (r <= RES_STALL)
+				break;	/* the rounding floor */
+			goto nested;
+		}
+		x0 += lam * d0;
+		x1 += lam * d1;
+		e = en;
+		r = rn;
+		if (fabs(lam * d0) <= 2 * DBL_EPSILON * fabs(x0) &&
+		    fabs(lam * d1) <= 2 * DBL_EPSILON * fabs(x1) + 1e-300)
+			break;
+	}
+	if (r <= RES_STALL) {
+		*p = x0;
+		*th = x1;
+		*ev = e;
+		return FLOW2_OK;
+	}
+nested:
+	return flow2_solve_nested(fn, arg, p0, th0, pscale, thscale, p, th,
+	    ev);
+}
+
+/* F2 along F1 = 0 */
+static double
+nest_g(double p, void *v)
+{
+	struct nest *ns = v;
+	double th;
+
+	if (flow2_solve_th(ns->fn, ns->arg, p, ns->th, ns->thscale, &th,
+	    &ns->ev) != FLOW2_OK) {
+		ns->bad = 1;
+		return NAN;
+	}
+	ns->th = th;
+	return ns->ev.F2;
+}
+
+int
+flow2_solve_nested(flow2_fn fn, void *arg, double p0, double th0,
+    double pscale, double thscale, double *p, double *th,
+    struct flow2_eval *ev)
+{
+	struct nest ns;
+	double g0, g, lo, hi, glo, ghi, x, step;
+	int n, dir;
+
+	ns.fn = fn;
+	ns.arg = arg;
+	ns.th = th0;
+	ns.thscale = thscale;
+	ns.bad = 0;
+	g0 = nest_g(p0, &ns);
+	if (ns.bad)
+		return FLOW2_FAIL;
+	if (g0 == 0) {
+		*p = p0;
+		*th = ns.th;
+		*ev = ns.ev;
+		return FLOW2_OK;
+	}
+	dir = g0 < 0 ? 1 : -1;
+	lo = hi = p0;
+	glo = ghi = g0;
+	step = pscale;
+	for (n = 0; n < 2100; n++) {
+		x = p0 + dir * step;
+		if (!isfinite(x))
+			return FLOW2_FAIL;
+		g = nest_g(x, &ns);
+		if (ns.bad)
+			return FLOW2_FAIL;
+		if (g == 0 || (g > 0) == (dir > 0)) {
+			if (dir > 0) {
+				hi = x;
+				ghi = g;
+			} else {
+				lo = x;
+				glo = g;
+			}
+			break;
+		}
+		if (dir > 0) {
+			lo = x;
+			glo = g;
+		} else {
+			hi = x;
+			ghi = g;
+		}
+		step *= 2;
+	}
+	if (n == 2100)
+		return FLOW2_FAIL;
+	ns.th = th0;
+	if (root_brent_fab(nest_g, &ns, lo, glo, hi, ghi, 0, 400, &x) !=
+	    ROOT_OK || ns.bad)
+		return FLOW2_FAIL;
+	g = nest_g(x, &ns);
+	if (ns.bad)
+		return FLOW2_FAIL;
+	*p = x;
+	*th = ns.th;
+	*ev = ns.ev;
+	return FLOW2_OK;
+}

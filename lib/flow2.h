@@ -1,0 +1,55 @@
+/*
+ * The solver shared by the Herschel-Bulkley slit (hb.h) and the annulus
+ * (annulus.h): a steady one-dimensional flow is fixed by two numbers, the
+ * pressure gradient p = -dp/dx (Pa/m) and a stress constant th (Pa) that
+ * places the stress profile, and two conditions, no slip at the second
+ * wall (F1 = 0) and the given flow rate (F2 = 0).  The problem supplies
+ * both residuals, their scales and their Jacobian at any (p, th); F1 must
+ * increase with th (the stress grows with th everywhere) and, along
+ * F1 = 0, F2 must increase with p.  Plain functions on numbers: no I/O,
+ * no global state.
+ */
+#ifndef ERKIT_FLOW2_H
+#define ERKIT_FLOW2_H
+
+struct flow2_eval {
+	double F1, F2;		/* the residuals */
+	double s1, s2;		/* their scales (> 0): sums of the magnitudes
+				   of the terms they are made of */
+	double J[2][2];		/* dF1/dp, dF1/dth; dF2/dp, dF2/dth */
+};
+
+/* evaluate at (p, th); 0, or -1 when the point cannot be evaluated */
+typedef int (*flow2_fn)(double p, double th, struct flow2_eval *, void *);
+
+/* return codes */
+#define FLOW2_OK	0
+#define FLOW2_FAIL	(-1)
+
+/*
+ * F1(p, th) = 0 for th at a fixed p: Newton inside a bracket found by
+ * doubling steps of thscale from th0 (F1 is monotone in th).  *ev is the
+ * evaluation at the root.  Where F1 is zero over a whole range of th (a
+ * rigid plug across the gap), some th of that range.
+ */
+int	flow2_solve_th(flow2_fn, void *, double p, double th0, double thscale,
+	    double *th, struct flow2_eval *ev);
+
+/*
+ * Both conditions: damped Newton on (p, th) from (p0, th0), then, if that
+ * fails, the nested route (Brent on p, with F1 = 0 solved for th at each
+ * p).  pscale and thscale are the magnitudes of a step (> 0).  *ev is the
+ * evaluation at the solution, whose residuals the caller judges.
+ */
+int	flow2_solve(flow2_fn, void *, double p0, double th0, double pscale,
+	    double thscale, double *p, double *th, struct flow2_eval *ev);
+
+/* the nested route alone (for cross-checks) */
+int	flow2_solve_nested(flow2_fn, void *, double p0, double th0,
+	    double pscale, double thscale, double *p, double *th,
+	    struct flow2_eval *ev);
+
+/* max(|F1|/s1, |F2|/s2) */
+double	flow2_resid(const struct flow2_eval *);
+
+#endif

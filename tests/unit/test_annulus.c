@@ -1,0 +1,724 @@
+/*
+ * Unit tests of lib/quad.c, lib/hb.c (the Herschel-Bulkley slit) and
+ * lib/annulus.c (PHYSICS.md section 7).
+ *
+ * Expected values come from outside the code under test: the fixed-wall
+ * Herschel-Bulkley slit closed form of PHYSICS.md (solved for p' here in
+ * long double), slit.c's Bingham results for n = 1, the Newtonian annulus
+ * closed form (with the sliding wall's Couette term ln(ro/r)/ln(ro/ri)),
+ * Buckingham-Reiner for a pipe, the slit as the annulus thins, and an
+ * independent integration of the shear rate from the state's p' and C
+ * alone (tanh-sinh in long double between edges found here by
+ * bisection).  Round trips of every inverse; the inputs refused.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "annulus.h"
+#include "check.h"
+#include "hb.h"
+#include "quad.h"
+#include "slit.h"
+
+#define PI	3.14159265358979323846
+#define PIL	3.14159265358979323846264338327950288L
+
+static unsigned long long rng = 0x2545f4914f6cdd1dULL;
+
+static double
+urand(void)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return (double)(rng >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* ---- quad ---------------------------------------------------------- */
+
+static void
+test_quad(void)
+{
+	static const double cs[] = { 0, 0.5, 1, 5, -0.5, -0.9, 0.2 };
+	double x[QUAD_MAXN], w[QUAD_MAXN], s, e, emax = 0;
+	size_t ci;
+	int m, j, i;
+
+	for (ci = 0; ci < sizeof(cs) / sizeof(cs[0]); ci++)
+		for (m = 1; m <= 16; m++) {
+			CHECK(quad_gauss_jacobi(m, cs[ci], x, w) == 0);
+			/* exact for x^j, j < 2m: 1/(c + j + 1) */
+			for (j = 0; j < 2 * m && j < 24; j++) {
+				s = 0;
+				for (i = 0; i < m; i++)
+					s += w[i] * pow(x[i], j);
+				e = fabs(s * (cs[ci] + j + 1) - 1);
+				if (e > emax)
+					emax = e;
+			}
+			for (i = 1; i < m; i++)
+				CHECK(x[i] > x[i - 1]);
+		}
+	CHECK_MSG(emax < 1e-14, "moments off by %g", emax);
+	CHECK(quad_gauss_jacobi(0, 0.5, x, w) != 0);
+	CHECK(quad_gauss_jacobi(4, -1, x, w) != 0);
+	CHECK(quad_gauss_jacobi(QUAD_MAXN + 1, 0, x, w) != 0);
+}
+
+/* ---- the Herschel-Bulkley slit ------------------------------------- */
+
+/* PHYSICS.md section 7: the fixed-wall flow rate, long double */
+static long double
+q_fixed(long double p, long double n, long double K, long double ty,
+    long double h, long double b)
+{
+	long double H = h / 2, s0 = ty / p;
+
+	if (s0 >= H)
+		return 0;
+	return b * 2 * (n / (n + 1)) * powl(p / K, 1 / n) *
+	    powl(H - s0, (n + 1) / n) * (s0 + (H - s0) * (n + 1) / (2 * n + 1));
+}
+
+static void
+test_hb_fixed(void)
+{
+	struct hb_slit s;
+	struct hb_state st;
+	long double lo, hi, m;
+	double e, emax = 0, Q;
+	int i, k, bad = 0;
+
+	for (i = 0; i < 20000; i++) {
+		s.n = 0.2 + 1.8 * urand();
+		s.K = 0.01 + 2 * urand();
+		s.tau_y = urand() < 0.1 ? 0 : 10000 * urand();
+		s.h = 0.0005 + 0.0025 * urand();
+		s.b = 0.03 + 0.27 * urand();
+		s.U = 0;
+		Q = pow(10, -7 + 4 * urand());
+		if (hb_dpdx(&s, Q, &st) != SLIT_OK) {
+			bad++;
+			continue;
+		}
+		/* the closed form solved for p' by bisection */
+		lo = 2 * s.tau_y / s.h;
+		if (lo == 0)
+			lo = st.dpdx / 4;
+		hi = 2 * st.dpdx;
+		while (q_fixed(hi, s.n, s.K, s.tau_y, s.h, s.b) < Q)
+			hi *= 2;
+		for (k = 0; k < 200; k++) {
+			m = (lo + hi) / 2;
+			if (q_fixed(m, s.n, s.K, s.tau_y, s.h, s.b) < Q)
+				lo = m;
+			else
+				hi = m;
+		}
+		e = fabs(st.dpdx / (double)((lo + hi) / 2) - 1);
+		if (e > emax)
+			emax = e;
+		CHECK(st.type == (s.tau_y > 0 ? SLIT_PLUG_DETACHED :
+		    SLIT_NO_PLUG));
+		/* symmetric: the same stress on both walls */
+		CHECK_NEAR(st.tau_wh, st.tau_w0, 1e-12);
+	}
+	CHECK(bad == 0);
+	CHECK_MSG(emax <= 1e-12, "p' off the closed form by %g", emax);
+	printf("hb slit, fixed walls, n in [0.2, 2]: p' within %.2g of the "
+	    "closed form\n", emax);
+}
+
+/* n = 1: the equations of hb.c are those of slit.c */
+static void
+test_hb_bingham(void)
+{
+	struct slit b;
+	struct slit_state bs;
+	struct hb_slit s;
+	struct hb_state st;
+	double Q, Q2, e, emax = 0, S;
+	int i, ntype[5] = { 0 };
+
+	for (i = 0; i < 20000; i++) {
+		b.h = 0.0005 + 0.0025 * urand();
+		b.b = 0.03 + 0.27 * urand();
+		b.eta = 0.01 + 2 * urand();
+		b.tau_y = urand() < 0.1 ? 0 : 10000 * urand();
+		b.U = urand() < 0.3 ? 0 : urand() - 0.5;
+		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		if (slit_dpdx(&b, Q, &bs) != SLIT_OK)
+			continue;
+		s.U = b.U;
+		s.tau_y = b.tau_y;
+		s.K = b.eta;
+		s.n = 1;
+		s.h = b.h;
+		s.b = b.b;
+		/* the flow of slit.c's p', found by hb.c from its own start */
+		CHECK(hb_solve_Q(&s, bs.dpdx, &Q2, &st) == SLIT_OK);
+		S = 0.5 * b.b * b.h * b.U;
+		e = fabs(Q2 - Q) / (fabs(Q) + fabs(S));
+		if (e > emax)
+			emax = e;
+		CHECK(st.type == bs.type);
+		ntype[bs.type]++;
+		if (st.type != SLIT_NO_FLOW && st.type != SLIT_NO_PLUG) {
+			CHECK_NEAR(st.y1 / b.h, bs.y1 / b.h, 1e-9);
+			CHECK_NEAR(st.y2 / b.h, bs.y2 / b.h, 1e-9);
+		}
+		/* and forward */
+		CHECK(hb_dpdx(&s, Q, &st) == SLIT_OK);
+		CHECK(st.type == bs.type);
+	}
+	CHECK_MSG(emax <= 1e-12, "Q off slit.c's by %g", emax);
+	CHECK(ntype[1] > 0 && ntype[2] > 0 && ntype[3] > 0 && ntype[4] > 0);
+	printf("hb slit, n = 1: Q within %.2g of slit.c's (types %d %d %d "
+	    "%d)\n", emax, ntype[1], ntype[2], ntype[3], ntype[4]);
+}
+
+/* every type of the sliding-wall HB slit, verified and inverted */
+static void
+test_hb_sliding(void)
+{
+	struct hb_slit s, w;
+	struct hb_state st, st2;
+	double Q, x, u, tau, g, v, ur, emax = 0;
+	int i, r, ntype[5] = { 0 }, rt = 0;
+
+	for (i = 0; i < 20000; i++) {
+		s.n = 0.2 + 1.8 * urand();
+		s.K = 0.01 + 2 * urand();
+		s.tau_y = urand() < 0.1 ? 0 : 10000 * urand();
+		s.h = 0.0005 + 0.0025 * urand();
+		s.b = 0.03 + 0.27 * urand();
+		s.U = urand() < 0.3 ? 0 : urand() - 0.5;
+		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		r = hb_dpdx(&s, Q, &st);
+		CHECK(r == SLIT_OK);
+		if (r != SLIT_OK)
+			continue;
+		ntype[st.type]++;
+		CHECK(hb_residual(&s, Q, &st) <= 1e-12);
+		/* the walls: u(0) = 0, u(h) = U; the law at y = h/3 */
+		hb_profile_at(&s, &st, 0, &u, &tau, &g);
+		CHECK(u == 0);
+		CHECK_NEAR(tau, st.tau_w0, 1e-12);
+		hb_profile_at(&s, &st, s.h, &u, &tau, &g);
+		CHECK_NEAR(u, s.U, 1e-9 * (fabs(s.U) + 1e-3));
+		hb_profile_at(&s, &st, s.h / 3, &u, &tau, &g);
+		v = fabs(tau) - s.tau_y;
+		if (v > 0)
+			CHECK_NEAR(fabs(g), pow(v / s.K, 1 / s.n),
+			    1e-12 * fabs(g));
+		else
+			CHECK(g == 0);
+		if (i % 4)
+			continue;
+		/* round trips: Q, tau_y, K from the forward p' */
+		CHECK(hb_solve_Q(&s, st.dpdx, &x, &st2) == SLIT_OK);
+		ur = fabs(x - Q) / (fabs(Q) + fabs(0.5 * s.b * s.h * s.U));
+		CHECK_MSG(ur <= 1e-8, "Q round trip %g", ur);
+		w = s;
+		r = hb_solve_tau_y(&w, Q, st.dpdx, &x, &st2);
+		if (r == SLIT_OK && s.tau_y > 0) {
+			ur = fabs(x / s.tau_y - 1);
+			if (ur > emax)
+				emax = ur;
+			rt++;
+		} else
+			CHECK_MSG(r == SLIT_ENOTUNIQUE || (r == SLIT_OK &&
+			    x < 1e-6), "r %d x %g: U %.17g ty %.17g K %.17g n "
+			    "%.17g h %.17g b %.17g Q %.17g type %d", r, x, s.U,
+			    s.tau_y, s.K, s.n, s.h, s.b, Q, st.type);
+		r = hb_solve_K(&w, Q, st.dpdx, &x, &st2);
+		CHECK(r == SLIT_OK || r == SLIT_ENOTUNIQUE);
+		if (r == SLIT_OK)
+			CHECK_NEAR(x / s.K, 1, 1e-7);
+	}
+	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
+	CHECK_MSG(emax <= 1e-6, "tau_y round trip %g", emax);
+	printf("hb slit, sliding wall: types %d %d %d %d; tau_y back within "
+	    "%.2g (%d)\n", ntype[1], ntype[2], ntype[3], ntype[4], emax, rt);
+}
+
+/* ---- the annulus ---------------------------------------------------- */
+
+/* the Newtonian annulus, long double (the closed form cancels) */
+static long double
+q_newton(long double p, long double eta, long double ri, long double ro,
+    long double U)
+{
+	long double L = logl(ro / ri), A2 = (ro - ri) * (ro + ri);
+
+	return PIL * p / (8 * eta) * (powl(ro, 4) - powl(ri, 4) - A2 * A2 /
+	    L) + PIL * U * (A2 / (2 * L) - ri * ri);
+}
+
+static void
+test_newtonian(void)
+{
+	static struct annulus a;
+	struct annulus_state st;
+	long double Qc, dQ;
+	double Q, e, emax = 0;
+	int i;
+
+	for (i = 0; i < 4000; i++) {
+		a.ro = 0.005 + 0.05 * urand();
+		a.ri = a.ro * (0.01 + 0.98 * urand());
+		a.K = 0.01 + 2 * urand();
+		a.n = 1;
+		a.tau_y = 0;
+		a.U = urand() < 0.5 ? 0 : urand() - 0.5;
+		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+		CHECK(st.type == SLIT_NO_PLUG);
+		Qc = q_newton(st.dpdx, a.K, a.ri, a.ro, a.U);
+		/* relative to the two parts of the flow */
+		dQ = fabsl(q_newton(st.dpdx, a.K, a.ri, a.ro, 0)) +
+		    fabsl(q_newton(0, a.K, a.ri, a.ro, a.U));
+		e = (double)(fabsl(Qc - Q) / dQ);
+		if (e > emax)
+			emax = e;
+	}
+	CHECK_MSG(emax <= 1e-12, "Newtonian annulus off by %g", emax);
+	printf("annulus, Newtonian: within %.2g of the closed form\n", emax);
+}
+
+/* ri -> 0: Buckingham-Reiner; the difference falls like 1/ln(ro/ri) */
+static void
+test_buckingham(void)
+{
+	static struct annulus a;
+	struct annulus_state st;
+	double R = 0.01, Q = 1e-5, ph, QB, d, dprev = INFINITY;
+	int k;
+
+	a.ro = R;
+	a.K = 0.1;
+	a.n = 1;
+	a.tau_y = 500;
+	a.U = 0;
+	for (k = 2; k <= 12; k++) {
+		a.ri = R * pow(10, -k);
+		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+		ph = 2 * a.tau_y / (st.dpdx * R);
+		QB = PI * pow(R, 4) * st.dpdx / (8 * a.K) * (1 - 4 * ph / 3 +
+		    pow(ph, 4) / 3);
+		d = fabs(Q / QB - 1);
+		CHECK_MSG(d < dprev, "ri = %g: %g, not below %g", a.ri, d,
+		    dprev);
+		dprev = d;
+	}
+	CHECK(dprev < 0.005);
+	/* and with no yield stress, the Newtonian pipe's own limit */
+	a.tau_y = 0;
+	a.ri = R * 1e-9;
+	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+	CHECK_NEAR(Q / (PI * pow(R, 4) * st.dpdx / (8 * a.K)), 1 - 1 /
+	    log(R / a.ri), 2e-3);
+	printf("annulus, ri -> 0: Buckingham-Reiner within %.2g at ri/ro = "
+	    "1e-12\n", dprev);
+}
+
+/*
+ * (ro - ri)/ri -> 0: the slit with h = ro - ri, b = pi (ri + ro).  The
+ * error falls steadily once the curvature's share of the stress is small
+ * beside the stress above the yield (with a sliding wall and a large
+ * yield stress only then: the annulus's Couette flow has a plug, the
+ * slit's has none).
+ */
+static void
+test_thin(void)
+{
+	static struct annulus a;
+	struct annulus_state st;
+	struct hb_slit hs;
+	struct hb_state hst;
+	double e = 0, eprev, q;
+	int k, f;
+
+	for (f = 0; f < 4; f++) {
+		a.ro = 0.01;
+		a.K = f == 0 ? 0.1 : 2;
+		a.n = f == 0 ? 1 : f == 1 ? 0.4 : f == 2 ? 1.6 : 0.7;
+		a.tau_y = f == 2 ? 0 : 3000;
+		a.U = f == 1 ? 0.02 : f == 3 ? -0.01 : 0;
+		eprev = INFINITY;
+		for (k = 1; k <= 12; k++) {
+			a.ri = a.ro * (1 - 0.5 * pow(2, -k));
+			q = 2e-6 * (a.ro - a.ri) / 5e-4;
+			CHECK(annulus_dpdx(&a, q, &st) == SLIT_OK);
+			annulus_slit(&a, &hs);
+			CHECK(hb_dpdx(&hs, q, &hst) == SLIT_OK);
+			e = fabs(hst.dpdx / st.dpdx - 1);
+			if (k > 4)
+				CHECK_MSG(e < eprev, "fluid %d, (ro-ri)/ri = "
+				    "%g: %g", f, (a.ro - a.ri) / a.ri, e);
+			eprev = e;
+		}
+		CHECK_MSG(e < 1e-3, "fluid %d: %g", f, e);
+	}
+}
+
+/* ---- independent integration of the annulus profile -------------- */
+
+static long double Pt, Ct, TYt, Kt, Nt, ROt;
+
+static long double
+tau_t(long double r)
+{
+	return -Pt * r / 2 + Ct / r;
+}
+
+static int
+sgn_t(long double r)
+{
+	long double t = tau_t(r);
+
+	return fabsl(t) <= TYt ? 0 : t > 0 ? 1 : -1;
+}
+
+static long double
+gam_t(long double r)
+{
+	long double t = tau_t(r), e = fabsl(t) - TYt, F;
+
+	if (e <= 0)
+		return 0;
+	F = powl(e / Kt, 1 / Nt);
+	return t > 0 ? F : -F;
+}
+
+/* tanh-sinh over [a, b]: integrals of gamma, (ro^2 - r^2) gamma, |gamma| */
+static void
+tanh_sinh(long double a, long double b, long double *I0, long double *J,
+    long double *S)
+{
+	long double h = 1.0L / 32, c = (a + b) / 2, d = (b - a) / 2, t, u, x,
+	    w, r, g;
+	int k;
+
+	for (k = -32 * 6; k <= 32 * 6; k++) {
+		t = k * h;
+		u = PIL / 2 * sinhl(t);
+		x = tanhl(u);
+		w = PIL / 2 * coshl(t) / (coshl(u) * coshl(u)) * d * h;
+		r = c + d * x;
+		if (!(r > a && r < b))
+			continue;
+		g = gam_t(r);
+		*I0 += w * g;
+		*J += w * g * (ROt * ROt - r * r);
+		*S += w * fabsl(g);
+	}
+}
+
+/* u(ro) - 0 and Q from p' and C alone */
+static void
+integrate(const struct annulus *a, long double p, long double C,
+    long double *uro, long double *Q, long double *S)
+{
+	long double bp[16], lo, hi, m, l2, h2, m1, m2, z, r1, I0 = 0, J = 0;
+	int nb = 0, M = 1000, j, q, prev, cur;
+
+	Pt = p;
+	Ct = C;
+	TYt = a->tau_y;
+	Kt = a->K;
+	Nt = a->n;
+	ROt = a->ro;
+	*S = 0;
+	bp[nb++] = a->ri;
+	prev = sgn_t(a->ri);
+	for (j = 1; j <= M; j++) {
+		r1 = a->ri + (a->ro - (long double)a->ri) * j / M;
+		cur = sgn_t(r1);
+		if (cur != prev && nb < 12) {
+			lo = a->ri + (a->ro - (long double)a->ri) * (j - 1) / M;
+			hi = r1;
+			if (prev * cur == -1) {
+				/* a plug inside the cell: split at the least
+				 * |tau| */
+				l2 = lo;
+				h2 = hi;
+				for (q = 0; q < 200; q++) {
+					m1 = l2 + (h2 - l2) / 3;
+					m2 = h2 - (h2 - l2) / 3;
+					if (fabsl(tau_t(m1)) < fabsl(tau_t(m2)))
+						h2 = m2;
+					else
+						l2 = m1;
+				}
+				z = (l2 + h2) / 2;
+				l2 = lo;
+				h2 = z;
+				for (q = 0; q < 100; q++) {
+					m = (l2 + h2) / 2;
+					if (sgn_t(m) == prev)
+						l2 = m;
+					else
+						h2 = m;
+				}
+				bp[nb++] = (l2 + h2) / 2;
+				lo = z;
+			}
+			for (q = 0; q < 100; q++) {
+				m = (lo + hi) / 2;
+				if (sgn_t(m) == cur)
+					hi = m;
+				else
+					lo = m;
+			}
+			bp[nb++] = (lo + hi) / 2;
+		}
+		prev = cur;
+	}
+	bp[nb++] = a->ro;
+	for (j = 0; j + 1 < nb; j++)
+		tanh_sinh(bp[j], bp[j + 1], &I0, &J, S);
+	*uro = a->U + I0;
+	*Q = PIL * (((long double)a->ro - a->ri) * ((long double)a->ro +
+	    a->ri) * a->U + J);
+}
+
+static void
+test_independent(void)
+{
+	static struct annulus a;
+	struct annulus_state st;
+	long double uro, Qi, S, u2, Q2, S2, u3, Q3;
+	double Q, eu, eq, tol, kap, u, tau, g, emax = 0;
+	int i, r, ntype[5] = { 0 };
+
+	for (i = 0; i < 400; i++) {
+		a.ro = 0.005 + 0.05 * urand();
+		a.ri = a.ro * (0.05 + 0.94 * urand());
+		a.K = 0.01 + 2 * urand();
+		a.n = i % 5 == 0 ? 1 : 0.2 + 1.8 * urand();
+		a.tau_y = urand() < 0.15 ? 0 : 5000 * urand();
+		a.U = urand() < 0.3 ? 0 : (urand() - 0.5) * (urand() < 0.5 ?
+		    0.02 : 0.4);
+		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		r = annulus_dpdx(&a, Q, &st);
+		CHECK(r == SLIT_OK);
+		if (r != SLIT_OK)
+			continue;
+		ntype[st.type]++;
+		integrate(&a, st.dpdx, st.C, &uro, &Qi, &S);
+		/* the conditioning: how much the rounding of p' and C alone
+		 * moves the integrals */
+		integrate(&a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
+		integrate(&a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
+		kap = (double)((fabsl(u2 - uro) + fabsl(u3 - uro)) * 1e9L /
+		    (fabs(a.U) + S));
+		tol = 1e-12 + 8 * DBL_EPSILON * kap;
+		eu = (double)(fabsl(uro) / (fabs(a.U) + S));
+		CHECK_MSG(eu <= tol, "u(ro) %g, type %d, n %g", eu, st.type,
+		    a.n);
+		kap = (double)((fabsl(Q2 - Qi) + fabsl(Q3 - Qi)) * 1e9L /
+		    fabs(Q));
+		eq = (double)(fabsl(Qi - Q) / (fabs(Q) + PI * (a.ro - a.ri) *
+		    (a.ro + a.ri) * fabs(a.U)));
+		CHECK_MSG(eq <= 1e-12 + 8 * DBL_EPSILON * kap, "Q %g, type "
+		    "%d", eq, st.type);
+		if (eu > emax)
+			emax = eu;
+		if (eq > emax)
+			emax = eq;
+		/* the profile of the library against the walls and the law */
+		annulus_profile_at(&a, &st, a.ri, &u, &tau, &g);
+		CHECK_NEAR(u, a.U, 1e-12);
+		CHECK_NEAR(tau, st.tau_wi, 1e-12);
+		annulus_profile_at(&a, &st, a.ro, &u, &tau, &g);
+		CHECK(fabs(u) <= 1e-9 * (fabs(a.U) + (double)S / (a.ro - a.ri)
+		    * (a.ro - a.ri)));
+		CHECK_NEAR(-tau, st.tau_wo, 1e-12);
+		/* the law, to the rounding of |tau| - tau_y */
+		Pt = st.dpdx;
+		Ct = st.C;
+		annulus_profile_at(&a, &st, 0.7 * a.ri + 0.3 * a.ro, &u, &tau,
+		    &g);
+		kap = fabs(tau) - a.tau_y > 0 ? fabs(tau) / (fabs(tau) -
+		    a.tau_y) / a.n : 0;
+		CHECK_NEAR(g, (double)gam_t(0.7 * a.ri + 0.3 * a.ro),
+		    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
+	}
+	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
+	printf("annulus, independent integration: largest relative residual "
+	    "%.2g (types %d %d %d %d)\n", emax, ntype[1], ntype[2], ntype[3],
+	    ntype[4]);
+}
+
+/*
+ * An inverse's value fits when the forward solve with it gives the same
+ * p' back.  With a sliding wall two yield stresses (or consistencies) can
+ * fit one (Q, p'): then SLIT_ENOTUNIQUE and the least of them.
+ */
+static int
+fits(struct annulus *w, double Q, double dpdx)
+{
+	struct annulus_state st;
+
+	return annulus_dpdx(w, Q, &st) == SLIT_OK && fabs(st.dpdx / dpdx -
+	    1) <= 1e-6;
+}
+
+static void
+test_roundtrips(void)
+{
+	static struct annulus a, w;
+	struct annulus_state st, st2;
+	double Q, x, d, emax = 0;
+	int i, r, nt = 0, nk = 0, nmult = 0;
+
+	for (i = 0; i < 600; i++) {
+		a.ro = 0.005 + 0.05 * urand();
+		a.ri = a.ro * (0.3 + 0.69 * urand());
+		a.K = 0.01 + 2 * urand();
+		a.n = i % 3 == 0 ? 1 : 0.3 + 1.5 * urand();
+		a.tau_y = urand() < 0.1 ? 0 : 5000 * urand();
+		a.U = urand() < 0.4 ? 0 : (urand() - 0.5) * 0.05;
+		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 3 * urand());
+		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+		CHECK(annulus_solve_Q(&a, st.dpdx, &x, &st2) == SLIT_OK);
+		d = fabs(x - Q) / (fabs(Q) + PI * (a.ro - a.ri) * (a.ro +
+		    a.ri) * fabs(a.U));
+		CHECK_MSG(d <= 1e-8, "Q back %g", d);
+		if (d > emax)
+			emax = d;
+		CHECK(st2.type == st.type);
+		if (a.tau_y > 100) {
+			w = a;
+			r = annulus_solve_tau_y(&w, Q, st.dpdx, &x, &st2);
+			if (r == SLIT_OK)
+				CHECK_MSG(fabs(x / a.tau_y - 1) < 1e-6, "tau_y "
+				    "%g for %g", x, a.tau_y);
+			else {
+				CHECK(r == SLIT_ENOTUNIQUE && a.U != 0);
+				nmult++;
+			}
+			w.tau_y = x;
+			CHECK(fits(&w, Q, st.dpdx));
+			nt++;
+		}
+		w = a;
+		r = annulus_solve_K(&w, Q, st.dpdx, &x, &st2);
+		if (r == SLIT_OK)
+			CHECK_MSG(fabs(x / a.K - 1) < 1e-6, "K %g for %g", x,
+			    a.K);
+		else {
+			CHECK(r == SLIT_ENOTUNIQUE && a.U != 0);
+			nmult++;
+		}
+		w.K = x;
+		CHECK(fits(&w, Q, st.dpdx));
+		nk++;
+	}
+	/* the fixed walls: always one value */
+	a.U = 0;
+	a.ri = 0.009;
+	a.ro = 0.01;
+	a.n = 0.6;
+	a.K = 1.5;
+	a.tau_y = 2000;
+	CHECK(annulus_dpdx(&a, 2e-6, &st) == SLIT_OK);
+	w = a;
+	CHECK(annulus_solve_tau_y(&w, 2e-6, st.dpdx, &x, &st2) == SLIT_OK);
+	CHECK_NEAR(x / a.tau_y, 1, 1e-9);
+	w = a;
+	CHECK(annulus_solve_K(&w, 2e-6, st.dpdx, &x, &st2) == SLIT_OK);
+	CHECK_NEAR(x / a.K, 1, 1e-9);
+	printf("annulus, round trips: Q within %.2g; tau_y %d, K %d (%d with "
+	    "more than one value)\n", emax, nt, nk, nmult);
+}
+
+static void
+test_refused(void)
+{
+	static struct annulus a;
+	struct annulus_state st;
+	struct hb_slit s = { 0, 10, 1, 0.5, 1e-3, 0.05 };
+	struct hb_state hst;
+
+	a.ri = 0.01;
+	a.ro = 0.01;
+	a.K = 1;
+	a.n = 1;
+	CHECK(annulus_dpdx(&a, 1e-6, &st) == SLIT_EDOMAIN);
+	a.ro = 0.005;
+	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	a.ro = 0.02;
+	CHECK(annulus_check(&a) == SLIT_OK);
+	a.n = 0;
+	CHECK(annulus_dpdx(&a, 1e-6, &st) == SLIT_EDOMAIN);
+	a.n = -1;
+	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	a.n = 1;
+	a.K = 0;
+	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	a.K = 1;
+	a.tau_y = -1;
+	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	a.tau_y = NAN;
+	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	CHECK(hb_dpdx(&s, 1e-6, &hst) == SLIT_OK);
+	s.n = 0;
+	CHECK(hb_dpdx(&s, 1e-6, &hst) == SLIT_EDOMAIN);
+	s.n = 0.5;
+	s.K = -1;
+	CHECK(hb_check(&s) == SLIT_EDOMAIN);
+	s.K = 1;
+	CHECK(hb_dpdx(&s, INFINITY, &hst) == SLIT_EDOMAIN);
+	/* no flow */
+	a.tau_y = 100;
+	a.U = 0;
+	CHECK(annulus_dpdx(&a, 0, &st) == SLIT_OK);
+	CHECK(st.type == SLIT_NO_FLOW && isnan(st.dpdx));
+	a.tau_y = 0;
+	CHECK(annulus_dpdx(&a, 0, &st) == SLIT_OK);
+	CHECK(st.type == SLIT_NO_FLOW && st.dpdx == 0);
+}
+
+static void
+test_misc(void)
+{
+	double x;
+
+	/* hb_e1, hb_e2, hb_tb against their definitions at moderate x */
+	for (x = 0.01; x <= 1; x += 0.07) {
+		CHECK_NEAR(hb_e1(2.5, x), 1 - pow(1 - x, 2.5), 1e-14);
+		CHECK_NEAR(hb_e2(2.5, x), 2.5 * x - (1 - pow(1 - x, 2.5)),
+		    1e-12);
+		CHECK_NEAR(hb_tb(0.5, x), (1 - pow(1 - x, 1.5)) / 1.5 -
+		    (1 - pow(1 - x, 2.5)) / 2.5, 1e-12);
+	}
+	/* small x: the leading terms */
+	CHECK_REL(hb_e2(3, 1e-9), 3 * 1e-18, 1e-8);
+	CHECK_REL(hb_tb(2, 1e-9), 0.5e-18, 1e-8);
+	CHECK(hb_eta_equiv(2, 1, 0) == 2);
+	CHECK_NEAR(hb_eta_equiv(2, 0.5, 100), 0.2, 1e-15);
+	CHECK(isnan(hb_eta_equiv(2, 0.5, 0)));
+}
+
+int
+main(int argc, char **argv)
+{
+	(void)argc;
+	test_quad();
+	test_misc();
+	test_hb_fixed();
+	test_hb_bingham();
+	test_hb_sliding();
+	test_newtonian();
+	test_buckingham();
+	test_thin();
+	test_independent();
+	test_roundtrips();
+	test_refused();
+	return check_report(argv[0]);
+}
