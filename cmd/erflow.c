@@ -140,7 +140,8 @@ static void	hb_record(struct erk *, int *);
 static void	annulus_record(struct erk *);
 static void	fail_type(struct erk *, int, int, enum slit_type, double);
 static double	bingham_slit(const struct hb_slit *, double, double);
-static double	bingham_annulus(const struct annulus *, double, double);
+static double	bingham_annulus(const struct annulus *, double, double,
+		    const struct annulus_state *);
 static double	wall_rate(double, double);
 static void	put_pair(struct erk *, size_t, double, double);
 static void	put_state(struct erk *, const struct slit *, double,
@@ -682,7 +683,8 @@ bingham_slit(const struct hb_slit *h, double Q, double gw)
 }
 
 static double
-bingham_annulus(const struct annulus *a, double Q, double gw)
+bingham_annulus(const struct annulus *a, double Q, double gw,
+    const struct annulus_state *hb)
 {
 	static struct annulus b;	/* keeps its quadrature rules */
 	struct annulus_state st;
@@ -693,8 +695,9 @@ bingham_annulus(const struct annulus *a, double Q, double gw)
 	b.n = 1;
 	b.ri = a->ri;
 	b.ro = a->ro;
-	if (!(b.K > 0 && isfinite(b.K)) || annulus_dpdx(&b, Q, &st) !=
-	    SLIT_OK)
+	/* from the Herschel-Bulkley flow, which is near */
+	if (!(b.K > 0 && isfinite(b.K)) || annulus_dpdx_from(&b, Q, hb->dpdx,
+	    hb->C, &st) != SLIT_OK)
 		return NAN;
 	return st.dpdx;
 }
@@ -910,7 +913,7 @@ annulus_record(struct erk *e)
 	if (fluid == FL_HB && st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_wi, st.gamma_wo);
 		erk_num(e, H_GW, gw);
-		put_pair(e, H_BING, bingham_annulus(&a, Q, gw), st.dpdx);
+		put_pair(e, H_BING, bingham_annulus(&a, Q, gw, &st), st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, a.tau_y);

@@ -15,6 +15,7 @@
 
 #include "erk.h"
 #include "ident.h"
+#include "ident_hb.h"
 #include "util.h"
 
 static int	opt_duct(int, const char *);
@@ -29,9 +30,10 @@ static size_t	find_group(const char *, size_t);
 static size_t	find_field(size_t, double);
 static void	free_groups(void);
 static void	rheo_rows(struct erk *);
+static void	rheo_rows_hb(struct erk *);
 
 enum { OPT_WINDOW = 512, OPT_STEP, OPT_METHOD, OPT_RATE_MIN, OPT_RATE_MAX,
-	OPT_YIELD, OPT_POWER, OPT_BY, OPT_DEADBAND };
+	OPT_YIELD, OPT_POWER, OPT_BY, OPT_DEADBAND, OPT_FLUID };
 
 static const char modes_usage[] =
 "usage: erident duct [options] < records\n"
@@ -125,6 +127,15 @@ static const char *pnames[NPO] = {
 	NULL, "alpha", "beta", "se_alpha", "se_beta", "r2", "n", "status"
 };
 
+/* --fluid herschel-bulkley: tau_y, K, n per curve beside the Bingham fit */
+enum { HO_G, HO_E, HO_TAU, HO_K, HO_N, HO_SETAU, HO_SEK, HO_SEN, HO_R2,
+	HO_BTAU, HO_BETA, HO_BR2, HO_COUNT, HO_STATUS, NHO };
+static const char *hnames[NHO] = {
+	NULL, "E", "tau_y", "K", "n", "se_tau_y", "se_K", "se_n", "r2",
+	"tau_y_bingham", "eta_bingham", "r2_bingham", "count", "status"
+};
+static int rheo_hb;
+
 static double rate_min = 0, rate_max = INFINITY;
 static int yield_mean, power_law;
 static const char *bycol;
@@ -135,13 +146,16 @@ static const struct option ropts[] = {
 	{ "yield", required_argument, NULL, OPT_YIELD },
 	{ "power-law", no_argument, NULL, OPT_POWER },
 	{ "by", required_argument, NULL, OPT_BY },
+	{ "fluid", required_argument, NULL, OPT_FLUID },
 	{ NULL, 0, NULL, 0 }
 };
 
 static const struct erk_spec rspec = {
 	"erident",
 	"usage: erident rheometer [--by COL] [--rate-min G] [--rate-max G]\n"
-	"       [--yield fit|mean] [--power-law] [options] < records",
+	"       [--yield fit|mean] [--power-law] [--fluid bingham|"
+	"herschel-bulkley]\n"
+	"       [options] < records",
 	"Bingham parameters of rheometer flow curves (columns E, rate, "
 	"stress):\none row per group and field with tau_y, eta, r2 and the "
 	"number of\nrecords used; with --power-law one row per group with "
@@ -160,7 +174,17 @@ static const struct erk_spec rspec = {
 	"over the\n"
 	"                        range (the dissertation's definition)\n"
 	"  --power-law           one row per group: alpha, beta of tau_y = "
-	"alpha E^beta\n",
+	"alpha E^beta\n"
+	"  --fluid herschel-bulkley\n"
+	"                        per group and field tau_y, K, n of stress = "
+	"tau_y +\n"
+	"                        K rate^n with standard errors, beside the "
+	"Bingham\n"
+	"                        fit (tau_y_bingham, eta_bingham, r2_bingham); "
+	"with\n"
+	"                        --power-law, alpha and beta of the "
+	"Herschel-Bulkley\n"
+	"                        tau_y\n",
 	rpar, NR, ropts, NULL, opt_rheo
 };
 
@@ -168,6 +192,7 @@ static const struct erk_spec rspec = {
 struct field {
 	double E;
 	struct bingham_acc acc;
+	struct hb_acc hb;		/* --fluid herschel-bulkley */
 	struct ident_lsq dev;
 	size_t next;		/* the group's next field, or 0 */
 };
@@ -269,6 +294,15 @@ opt_rheo(int c, const char *arg)
 		if (*arg == '\0')
 			erk_usage("--by: a column name");
 		bycol = arg;
+		return 0;
+	case OPT_FLUID:
+		if (strcmp(arg, "herschel-bulkley") == 0)
+			rheo_hb = 1;
+		else if (strcmp(arg, "bingham") == 0)
+			rheo_hb = 0;
+		else
+			erk_usage("--fluid: bingham or herschel-bulkley, not "
+			    "'%s'", arg);
 		return 0;
 	}
 	return -1;
@@ -457,6 +491,7 @@ find_field(size_t g, double E)
 	memset(&fields[nfields], 0, sizeof(fields[nfields]));
 	fields[nfields].E = E;
 	bingham_init(&fields[nfields].acc, rate_min, rate_max);
+	hb_acc_init(&fields[nfields].hb, rate_min, rate_max);
 	ident_lsq_init(&fields[nfields].dev, 3);
 	if (groups[g].last)
 		fields[groups[g].last - 1].next = nfields + 1;
@@ -473,6 +508,8 @@ free_groups(void)
 
 	for (i = 0; i < ngroups; i++)
 		free(groups[i].label);
+	for (i = 0; i < nfields; i++)
+		hb_acc_free(&fields[i].hb);
 	free(groups);
 	free(fields);
 }
@@ -530,6 +567,70 @@ rheo_rows(struct erk *e)
 	free(ty);
 }
 
+/* --fluid herschel-bulkley: a row per group and field, or the power law
+ * of the Herschel-Bulkley yield stresses */
+static void
+rheo_rows_hb(struct erk *e)
+{
+	struct bingham_fit b;
+	struct hb_fit h;
+	struct power_fit p;
+	double *E, *ty;
+	size_t g, i, n;
+	int r, rb;
+
+	E = xmalloc((nfields + 1) * sizeof(*E));
+	ty = xmalloc((nfields + 1) * sizeof(*ty));
+	for (g = 0; g < ngroups; g++) {
+		n = 0;
+		for (i = groups[g].first; i != 0; i = fields[i - 1].next) {
+			struct field *fl = &fields[i - 1];
+
+			r = hb_fit(&fl->hb, &h);
+			if (power_law) {
+				if (r == IDENT_OK) {
+					E[n] = fl->E;
+					ty[n++] = h.tau_y;
+				}
+				continue;
+			}
+			rb = bingham_fit(&fl->acc, yield_mean, &b);
+			erk_str(e, HO_G, groups[g].label);
+			erk_num(e, HO_E, fl->E);
+			erk_num_or_empty(e, HO_TAU, h.tau_y);
+			erk_num_or_empty(e, HO_K, h.K);
+			erk_num_or_empty(e, HO_N, h.n);
+			erk_num_or_empty(e, HO_SETAU, h.se_tau_y);
+			erk_num_or_empty(e, HO_SEK, h.se_K);
+			erk_num_or_empty(e, HO_SEN, h.se_n);
+			erk_num_or_empty(e, HO_R2, h.r2);
+			(void)rb;	/* a failed fit is NAN: empty */
+			erk_num_or_empty(e, HO_BTAU, b.tau_y);
+			erk_num_or_empty(e, HO_BETA, b.eta);
+			erk_num_or_empty(e, HO_BR2, b.r2);
+			erk_count(e, HO_COUNT, h.count);
+			erk_str(e, HO_STATUS, r != IDENT_OK ? ident_strerror(r)
+			    : h.n_at_bound ? "n at the end of its range "
+			    "[0.02, 5]" : "ok");
+			erk_row(e);
+		}
+		if (!power_law)
+			continue;
+		r = power_law_fit(E, ty, n, &p);
+		erk_str(e, PO_G, groups[g].label);
+		erk_num_or_empty(e, PO_ALPHA, p.alpha);
+		erk_num_or_empty(e, PO_BETA, p.beta);
+		erk_num_or_empty(e, PO_SEA, p.se_alpha);
+		erk_num_or_empty(e, PO_SEB, p.se_beta);
+		erk_num_or_empty(e, PO_R2, p.r2);
+		erk_count(e, PO_N, (long)p.n);
+		erk_str(e, PO_STATUS, r == IDENT_OK ? "ok" : ident_strerror(r));
+		erk_row(e);
+	}
+	free(E);
+	free(ty);
+}
+
 static int
 run_rheometer(int argc, char **argv)
 {
@@ -547,13 +648,15 @@ run_rheometer(int argc, char **argv)
 	if (bycol) {
 		rpar[R_GROUP].colname = bycol;
 		rpar[R_GROUP].flags |= PAR_USED | PAR_REQUIRED;
-		rnames[RO_G] = pnames[PO_G] = bycol;
+		rnames[RO_G] = pnames[PO_G] = hnames[HO_G] = bycol;
 	}
 	e.readonly = 1;
 	if (!erk_open(&e))
 		return erk_close(&e);
 	if (power_law)
 		erk_columns(&e, pnames, NPO);
+	else if (rheo_hb)
+		erk_columns(&e, hnames, NHO);
 	else
 		erk_columns(&e, rnames, NRO);
 	while (erk_next(&e)) {
@@ -565,10 +668,15 @@ run_rheometer(int argc, char **argv)
 			g = find_group(s, len);
 			g = find_field(g, E);	/* may move fields */
 			bingham_add(&fields[g].acc, rate, stress);
+			if (rheo_hb)
+				hb_acc_add(&fields[g].hb, rate, stress);
 		}
 		erk_emit(&e);
 	}
-	rheo_rows(&e);
+	if (rheo_hb)
+		rheo_rows_hb(&e);
+	else
+		rheo_rows(&e);
 	free_groups();
 	return erk_close(&e);
 }

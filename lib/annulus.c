@@ -128,6 +128,7 @@ struct geo {
 	struct ann_rules *ru;
 	double c, K, ty, p, C, ro2;
 	double D2, D;
+	double ip;		/* 1/p' */
 	double sb;		/* sqrt(-2p'C) for C < 0 */
 	double zr, zi;		/* the branch point nearest to the edge, in
 				   t = sigma - tau_y */
@@ -238,12 +239,17 @@ rules(struct annulus *a)
 	return quad_gauss_jacobi(sizes[0], c, x, w);
 }
 
-/* the Bernstein ellipse parameter of the point zr + i zi for [a, b] */
+/*
+ * The Bernstein ellipse parameter of the point zr + i zi for [a, b]
+ * (only as far as pick() needs it: beyond 2 |w| > 63, any large value).
+ */
 static double
 rho(double a, double b, double zr, double zi)
 {
 	double wr = (2 * zr - a - b) / (b - a), wi = 2 * zi / (b - a), ae;
 
+	if (wr * wr + wi * wi > 1024)	/* rho > 2|w| - 1/|w| > 63 */
+		return 1e3;
 	ae = 0.5 * (sqrt((wr - 1) * (wr - 1) + wi * wi) +
 	    sqrt((wr + 1) * (wr + 1) + wi * wi));
 	return ae + sqrt((ae - 1) * (ae + 1));
@@ -251,14 +257,15 @@ rho(double a, double b, double zr, double zi)
 
 /*
  * The rule for a panel of ellipse parameter r, or -1 when it must be
- * split: m nodes when r^(2m) > e^37 (about 1e-16).
+ * split: m nodes when r^(2m) > e^33 (an error of a few 1e-15 of the
+ * integral at most; the results are verified to 1e-12).
  */
 static int
 pick(double r)
 {
-	/* exp(18.5/m) for m = 4, 6, 8, 12, 16 */
+	/* exp(16.5/m) for m = 4, 6, 8, 12, 16 */
 	static const double need[ANN_NRULES] = {
-		101.98, 21.816, 10.100, 4.6712, 3.1782
+		61.87, 15.64, 7.87, 3.96, 2.80
 	};
 	int k;
 
@@ -290,30 +297,27 @@ static void
 sig_node(const struct geo *g, int outer, double t, double wt, double s,
     double *v)
 {
-	double sig = g->ty + t, S2, S, r, om, iS, iS3, drC, drp, f0, f0p, f0C,
-	    w2;
+	double sig = g->ty + t, S, r, iS, iS2, drC, drp, f0, f0p, f0C, w2;
 
 	if (g->C < 0)
 		/* sigma^2 - sb^2 = (t + delta)(sigma + sb), delta = tau_y -
 		 * sb, without cancellation near the branch point */
-		S2 = (t - g->zr) * (sig + g->sb);
+		S = sqrt((t - g->zr) * (sig + g->sb));
 	else
-		S2 = sig * sig + 2 * g->p * g->C;
-	S = sqrt(S2);
+		S = sqrt(sig * sig + 2 * g->p * g->C);
+	iS = 1 / S;
 	if (outer) {
-		r = (sig + S) / g->p;
-		om = S;
+		r = (sig + S) * g->ip;
+		drC = iS;		/* dr/dC = 1/(p'r + s sigma) = 1/S */
 	} else {
 		r = 2 * fabs(g->C) / (sig + S);
-		om = s * S;
+		drC = s * iS;		/* 1/(s S) */
 	}
-	iS = 1 / S;
-	iS3 = iS * iS * iS;
+	iS2 = iS * iS;
 	f0 = r * iS;
-	drC = 1 / om;
-	drp = -0.5 * r * r / om;
-	f0C = drC * iS - r * g->p * iS3;
-	f0p = drp * iS - r * g->C * iS3;
+	drp = -0.5 * r * r * drC;
+	f0C = (drC - r * g->p * iS2) * iS;
+	f0p = (drp - r * g->C * iS2) * iS;
 	w2 = g->ro2 - r * r;
 	v[0] += wt * f0;
 	v[1] += wt * w2 * f0;
@@ -365,9 +369,8 @@ int_sigma(const struct geo *g, int outer, double s, double L, double FL,
 		v[i] = 0;
 	if (!(L > 0))
 		return;
-	for (n = 0; n < 60 && pick(rho(0, d, g->zr, g->zi)) < 0; n++)
+	for (n = 0; (k = pick(rho(0, d, g->zr, g->zi))) < 0 && n < 60; n++)
 		d *= 0.25;
-	k = pick(rho(0, d, g->zr, g->zi));
 	if (k < 0)
 		k = ANN_NRULES - 1;
 	f = (d == L ? FL : pw(d / g->K, g->c)) * d;
@@ -567,6 +570,7 @@ setup(struct annulus *a, double p, double C, struct geo *g, double *m)
 	g->p = *m * p;
 	g->C = *m * C;
 	g->ro2 = a->ro * a->ro;
+	g->ip = 1 / g->p;
 	g->D2 = g->ty * g->ty + 2 * g->p * g->C;
 	g->D = g->D2 >= 0 ? sqrt(g->D2) : NAN;
 	g->sb = 0;
@@ -787,6 +791,34 @@ annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
 		    !(flow2_resid(&ev) <= TOL_OK))
 			return SLIT_ENOCONV;
 	}
+	mkstate(a, p, th * cx.rm, st);
+	return SLIT_OK;
+}
+
+int
+annulus_dpdx_from(struct annulus *a, double Q, double p0, double C0,
+    struct annulus_state *st)
+{
+	struct flow2_eval ev;
+	struct ctx cx;
+	double h = a->ro - a->ri, ps, ts, p, th;
+
+	if (bad_ann(a) || !isfinite(Q) || rules(a) != 0)
+		return SLIT_EDOMAIN;
+	if (Q == 0 && a->U == 0) {
+		no_flow(a, NAN, st);
+		return SLIT_OK;
+	}
+	if (!isfinite(p0) || !isfinite(C0))
+		return annulus_dpdx(a, Q, st);
+	ts = stress_scale(a, p0, a->K) + a->tau_y;
+	ps = fabs(p0) + 2 * ts / h;
+	cx.a = a;
+	cx.Q = Q;
+	cx.rm = 0.5 * (a->ri + a->ro);
+	if (flow2_solve(fn, &cx, p0, C0 / cx.rm, ps, ts, &p, &th, &ev) !=
+	    FLOW2_OK || !(flow2_resid(&ev) <= TOL_OK))
+		return annulus_dpdx(a, Q, st);
 	mkstate(a, p, th * cx.rm, st);
 	return SLIT_OK;
 }
@@ -1050,7 +1082,7 @@ annulus_profile_at(struct annulus *a, const struct annulus_state *st,
 		uu = a->U + m * A.I0;
 	} else {
 		flow_over(&g, r, a->ro, &A);
-		uu = -m * A.I0;
+		uu = -m * A.I0 + 0.0;	/* not -0 at the wall */
 	}
 out:
 	if (u != NULL)

@@ -77,6 +77,10 @@ int	annulus_check(const struct annulus *);
 int	annulus_dpdx(struct annulus *, double Q, struct annulus_state *);
 int	annulus_dpdx_slit(struct annulus *, double Q, struct annulus_state *,
 	    double *dpdx_slit);
+/* the same from a start (p0, C0) near the solution, e.g. that of a
+ * similar fluid (falls back to annulus_dpdx() when it does not converge) */
+int	annulus_dpdx_from(struct annulus *, double Q, double p0, double C0,
+	    struct annulus_state *);
 
 /* the inverses, as hb.h (there is no ENOTUNIQUE for tau_y in the annulus
  * except no flow: the curvature makes every sheared layer feel tau_y) */

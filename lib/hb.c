@@ -344,7 +344,7 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	struct slit_state bst;
 	struct flow2_eval ev;
 	struct ctx cx;
-	double g, p0, t0, p, t, S, ps, ts;
+	double g, p0, t0, p, t, S, ps, ts, v;
 
 	if (bad_hb(s) || !isfinite(Q))
 		return SLIT_EDOMAIN;
@@ -364,6 +364,22 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	if (slit_dpdx(&bs, Q, &bst) == SLIT_OK) {
 		p0 = bst.dpdx;
 		t0 = bst.tau_w0;
+		/* once more at that flow's own wall shear rate (the
+		 * Bingham slit costs little beside a Newton step) */
+		v = 0;
+		if (bst.type != SLIT_NO_FLOW && isfinite(bst.tau_w0) &&
+		    isfinite(bst.tau_wh))
+			v = (fabs(bst.tau_w0) > fabs(bst.tau_wh) ?
+			    fabs(bst.tau_w0) : fabs(bst.tau_wh)) - s->tau_y;
+		if (v > 0 && s->n != 1) {
+			bs.eta = hb_eta_equiv(s->K, s->n, v / bs.eta);
+			if (bs.eta > 0 && isfinite(bs.eta) &&
+			    slit_dpdx(&bs, Q, &bst) == SLIT_OK &&
+			    isfinite(bst.dpdx) && isfinite(bst.tau_w0)) {
+				p0 = bst.dpdx;
+				t0 = bst.tau_w0;
+			}
+		}
 	}
 	if (!isfinite(p0))
 		p0 = 12 * bs.eta * (Q - S) / (s->b * s->h * s->h * s->h);
@@ -378,17 +394,14 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	cx.s = s;
 	cx.c = 1 / s->n;
 	cx.Q = Q;
-	if (flow2_solve(fn, &cx, p0, t0, ps, ts, &p, &t, &ev) != FLOW2_OK)
-		return SLIT_ENOCONV;
-	mkstate(s, p, t, st);
-	if (!(hb_residual(s, Q, st) <= TOL_OK)) {
+	/* the residual is that of the last evaluation, at the solution */
+	if (flow2_solve(fn, &cx, p0, t0, ps, ts, &p, &t, &ev) != FLOW2_OK ||
+	    !(flow2_resid(&ev) <= TOL_OK)) {
 		if (flow2_solve_nested(fn, &cx, p0, t0, ps, ts, &p, &t, &ev) !=
-		    FLOW2_OK)
-			return SLIT_ENOCONV;
-		mkstate(s, p, t, st);
-		if (!(hb_residual(s, Q, st) <= TOL_OK))
+		    FLOW2_OK || !(flow2_resid(&ev) <= TOL_OK))
 			return SLIT_ENOCONV;
 	}
+	mkstate(s, p, t, st);
 	return SLIT_OK;
 }
 
