@@ -153,9 +153,8 @@ static const struct option ropts[] = {
 static const struct erk_spec rspec = {
 	"erident",
 	"usage: erident rheometer [--by COL] [--rate-min G] [--rate-max G]\n"
-	"       [--yield fit|mean] [--power-law] [--fluid bingham|"
-	"herschel-bulkley]\n"
-	"       [options] < records",
+	"       [--yield fit|mean] [--power-law] [options] < records\n"
+	"       erident rheometer --fluid herschel-bulkley [options] < records",
 	"Bingham parameters of rheometer flow curves (columns E, rate, "
 	"stress):\none row per group and field with tau_y, eta, r2 and the "
 	"number of\nrecords used; with --power-law one row per group with "
@@ -182,7 +181,7 @@ static const struct erk_spec rspec = {
 	"Bingham\n"
 	"                        fit (tau_y_bingham, eta_bingham, r2_bingham); "
 	"with\n"
-	"                        --power-law, alpha and beta of the "
+	"                        the power law, alpha and beta of the "
 	"Herschel-Bulkley\n"
 	"                        tau_y\n",
 	rpar, NR, ropts, NULL, opt_rheo
