@@ -18,8 +18,7 @@ struct hb_acc {
 
 struct hb_fit {
 	double tau_y, K, n;		/* Pa, Pa s^n, 1 */
-	double se_tau_y, se_K, se_n;	/* standard errors, NAN with 3
-					   points */
+	double se_tau_y, se_K, se_n;	/* standard errors */
 	double r2;
 	long count;			/* records used */
 	int n_at_bound;			/* the best n is an end of the

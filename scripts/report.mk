@@ -56,7 +56,7 @@ NO13_SINE = $(filter-out $(DATA)/large-E1.3-sine.csv,$(LARGE_SINE))
 FIGS = fig-3.3 fig-3.4 fig-3.5 fig-3.7 fig-3.8 fig-6.1 fig-B.3 fig-B.4 \
 	fig-6.2 fig-6.22 fig-6.25 fig-6.26 \
 	fig-6.27 fig-6.28 fig-6.29 fig-6.30 fig-6.32 fig-6.33 fig-6.34 fig-6.35 \
-	fig-B.9 fig-B.10
+	fig-B.9 fig-B.10 fig-annulus
 ifeq ($(HAVE_SHARED),yes)
 FIGS += fig-mr-quake
 endif
@@ -69,7 +69,8 @@ METRICS = $(R)/metrics-models.csv $(R)/metrics-ident.csv
 TABLES = $(T)/fig-3.3.csv $(T)/fig-3.5.csv $(T)/fig-3.7.csv $(T)/fig-3.8.csv \
 	$(T)/fig-B.3.csv $(T)/fig-6.2.csv $(T)/fig-6.22.csv $(T)/fig-6.25.csv \
 	$(T)/fig-6.27.csv $(T)/grid-E3.2.csv $(T)/fit-E3.2.csv $(T)/pred-E0.csv \
-	$(T)/pred-E3.2.csv $(T)/pred-E1.3.csv $(T)/fig-B.9.csv
+	$(T)/pred-E3.2.csv $(T)/pred-E1.3.csv $(T)/fig-B.9.csv \
+	$(T)/fig-annulus.csv $(T)/fig-annulus-n.csv
 ifeq ($(HAVE_SHARED),yes)
 TABLES += $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
 endif
@@ -119,6 +120,7 @@ $(call fig,fig-6.33) $(call fig,fig-6.34): $(T)/pred-E3.2.csv
 $(call fig,fig-6.35): $(T)/pred-E1.3.csv
 $(call fig,fig-B.9) $(call fig,fig-B.10): $(T)/fig-B.9.csv
 $(call fig,fig-mr-quake): $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
+$(call fig,fig-annulus): $(T)/fig-annulus.csv $(T)/fig-annulus-n.csv
 
 # ---- tables: one pipeline each (scripts/fig-*.sh) -------------------------
 # run a table script: $(call table,SCRIPT,ARGS)
@@ -153,6 +155,10 @@ $(T)/pred-E1.3.csv: $(S)/fig-6.32.sh $(LIB) $(M)/large-no1.3.model $(DATA)/large
 	$(call table,fig-6.32.sh,$(M)/large-no1.3.model $(DATA)/large-E1.3-random.csv)
 $(T)/pred-quake-%A.csv: $(S)/fig-6.32.sh $(LIB) $(M)/mr-sine.model $(SHARED)/mr-quake/quake-%A.csv $(ERPREDICT)
 	$(call table,fig-6.32.sh,$(M)/mr-sine.model $(SHARED)/mr-quake/quake-$*A.csv 20 30 4)
+$(T)/fig-annulus.csv: $(S)/fig-annulus.sh $(ERFLOW)
+	$(call table,fig-annulus.sh,ratio)
+$(T)/fig-annulus-n.csv: $(S)/fig-annulus.sh $(ERFLOW)
+	$(call table,fig-annulus.sh,n)
 $(T)/fig-B.9.csv: $(S)/fig-B.9.sh $(LIB) $(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv $(ERIDENT)
 	$(call table,fig-B.9.sh,$(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv)
 
