@@ -60,7 +60,7 @@ NO13_SINE = $(filter-out $(DATA)/large-E1.3-sine.csv,$(LARGE_SINE))
 FIGS = fig-3.3 fig-3.4 fig-3.5 fig-3.7 fig-3.8 fig-6.1 fig-B.3 fig-B.4 \
 	fig-6.2 fig-6.22 fig-6.25 fig-6.26 \
 	fig-6.27 fig-6.28 fig-6.29 fig-6.30 fig-6.32 fig-6.33 fig-6.34 fig-6.35 \
-	fig-B.9 fig-B.10
+	fig-B.9 fig-B.10 fig-annulus
 ifeq ($(HAVE_SHARED),yes)
 FIGS += fig-mr-quake fig-mr-quake-hys fig-mr-loops-hys
 endif
@@ -76,7 +76,8 @@ METRICS = $(R)/metrics-models.csv $(R)/metrics-ident.csv
 TABLES = $(T)/fig-3.3.csv $(T)/fig-3.5.csv $(T)/fig-3.7.csv $(T)/fig-3.8.csv \
 	$(T)/fig-B.3.csv $(T)/fig-6.2.csv $(T)/fig-6.22.csv $(T)/fig-6.25.csv \
 	$(T)/fig-6.27.csv $(T)/grid-E3.2.csv $(T)/fit-E3.2.csv $(T)/pred-E0.csv \
-	$(T)/pred-E3.2.csv $(T)/pred-E1.3.csv $(T)/fig-B.9.csv
+	$(T)/pred-E3.2.csv $(T)/pred-E1.3.csv $(T)/fig-B.9.csv \
+	$(T)/fig-annulus.csv $(T)/fig-annulus-n.csv
 ifeq ($(HAVE_SHARED),yes)
 TABLES += $(T)/pred-quake-0.2A.csv $(T)/pred-quake-1.0A.csv
 TABLES += $(T)/fig-mr-quake-hys.csv $(T)/fig-mr-quake-hys-e.csv $(T)/fig-mr-loops-hys.csv
@@ -135,6 +136,7 @@ $(call fig,fig-ctl-peaks): $(T)/ctl-peaks.csv
 $(call fig,fig-ctl-er): $(T)/ctl-er.csv
 $(call fig,fig-mr-quake-hys): $(T)/fig-mr-quake-hys.csv $(T)/fig-mr-quake-hys-e.csv
 $(call fig,fig-mr-loops-hys): $(T)/fig-mr-loops-hys.csv
+$(call fig,fig-annulus): $(T)/fig-annulus.csv $(T)/fig-annulus-n.csv
 
 # ---- tables: one pipeline each (scripts/fig-*.sh) -------------------------
 # run a table script: $(call table,SCRIPT,ARGS)
@@ -188,6 +190,10 @@ $(T)/fig-mr-quake-hys-e.csv: $(S)/fig-mr-quake-hys.sh $(LIB) $(HYS) $(QUAKE) $(E
 $(T)/fig-mr-loops-hys.csv: $(S)/fig-mr-loops-hys.sh $(LIB) $(M)/mr-sine.model $(M)/mr-spencer.model \
 		$(filter %.csv,$(HYSLOOPS)) $(ERPREDICT)
 	$(call table,fig-mr-loops-hys.sh,$(M)/mr-sine.model $(M)/mr-spencer.model $(HYSLOOPS))
+$(T)/fig-annulus.csv: $(S)/fig-annulus.sh $(ERFLOW)
+	$(call table,fig-annulus.sh,ratio)
+$(T)/fig-annulus-n.csv: $(S)/fig-annulus.sh $(ERFLOW)
+	$(call table,fig-annulus.sh,n)
 $(T)/fig-B.9.csv: $(S)/fig-B.9.sh $(LIB) $(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv $(ERIDENT)
 	$(call table,fig-B.9.sh,$(DATA)/duct-ramp.csv $(DATA)/duct-ramp-noisy.csv)
 
