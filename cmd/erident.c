@@ -765,8 +765,8 @@ static struct erk_param hpar[NHMAX] = {
 static size_t nhpar = NHFIX;
 static int h_u = -1;		/* the control's parameter */
 
-enum { HO_NAME, HO_VALUE, HO_SE, NHO };
-static const char *hnames[NHO] = { "name", "value", "se" };
+enum { YO_NAME, YO_VALUE, YO_SE, NYO };
+static const char *ynames[NYO] = { "name", "value", "se" };
 
 enum { OPT_MODEL = 600, OPT_CONTROL, OPT_ORDER, OPT_LAG, OPT_FIX,
 	OPT_START, OPT_BOUND, OPT_STARTS, OPT_MAXITER, OPT_THREADS,
@@ -1100,7 +1100,7 @@ run_hysteresis(int argc, char **argv)
 		die("%s: write error", hout ? hout : "stdout");
 	if (fp != stdout) {
 		/* the table of fitted values */
-		erk_columns(&e, hnames, NHO);
+		erk_columns(&e, ynames, NYO);
 		for (j = -1; j < HYS_NP; j++)
 			for (k = 0; k < 3; k++) {
 				if (j < 0 ? !F.fit_eta || k > 0 :
@@ -1112,27 +1112,27 @@ run_hysteresis(int argc, char **argv)
 				    "eta" : hys_param_names[j], k == 0 ? "" :
 				    k == 1 ? "_1" : "_2");
 				val = j < 0 ? F.m.eta : F.m.p[j][k];
-				erk_str(&e, HO_NAME, name);
-				erk_num(&e, HO_VALUE, val);
-				erk_num_or_empty(&e, HO_SE, j < 0 ? F.se_eta :
+				erk_str(&e, YO_NAME, name);
+				erk_num(&e, YO_VALUE, val);
+				erk_num_or_empty(&e, YO_SE, j < 0 ? F.se_eta :
 				    F.se[j][k]);
 				erk_row(&e);
 			}
-		erk_str(&e, HO_NAME, "e");
-		erk_num(&e, HO_VALUE, F.e);
-		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_str(&e, YO_NAME, "e");
+		erk_num(&e, YO_VALUE, F.e);
+		erk_num_or_empty(&e, YO_SE, NAN);
 		erk_row(&e);
-		erk_str(&e, HO_NAME, "rms");
-		erk_num(&e, HO_VALUE, F.rms);
-		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_str(&e, YO_NAME, "rms");
+		erk_num(&e, YO_VALUE, F.rms);
+		erk_num_or_empty(&e, YO_SE, NAN);
 		erk_row(&e);
-		erk_str(&e, HO_NAME, "records");
-		erk_count(&e, HO_VALUE, (double)F.n);
-		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_str(&e, YO_NAME, "records");
+		erk_count(&e, YO_VALUE, (double)F.n);
+		erk_num_or_empty(&e, YO_SE, NAN);
 		erk_row(&e);
-		erk_str(&e, HO_NAME, "tests");
-		erk_count(&e, HO_VALUE, (double)F.ntests);
-		erk_num_or_empty(&e, HO_SE, NAN);
+		erk_str(&e, YO_NAME, "tests");
+		erk_count(&e, YO_VALUE, (double)F.ntests);
+		erk_num_or_empty(&e, YO_SE, NAN);
 		erk_row(&e);
 	}
 	for (j = 0; j < 5; j++)
