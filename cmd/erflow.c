@@ -309,21 +309,6 @@ use_params(void)
 	}
 }
 
-/* "a, b, c" for messages about missing columns (as erk's) */
-static const char *
-column_list(const struct erk *e, char *buf, size_t size)
-{
-	size_t i, n = 0;
-
-	buf[0] = '\0';
-	for (i = 0; i < e->nnames && n + 80 < size; i++)
-		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
-		    e->names[i]);
-	if (i < e->nnames)
-		snprintf(buf + n, size - n, ", ...");
-	return buf;
-}
-
 /* a column that only the other fluid or geometry reads: said once */
 static void
 unused_column(const struct erk *e, const struct erk_param *p,
@@ -348,7 +333,6 @@ check_params(struct erk *e)
 {
 	static const int later[] = { P_ETA, P_H, P_B, P_DPDX, P_RI, P_RO, P_K,
 	    P_N };
-	char have[1024];
 	size_t i;
 	int need_ty = par[P_TAU_Y].flags & PAR_USED;
 
@@ -362,13 +346,11 @@ check_params(struct erk *e)
 		    !erk_have(&par[P_E])) {
 			if (!erk_have(&par[P_ALPHA]) &&
 			    !erk_have(&par[P_BETA]) && !erk_have(&par[P_E]))
-				die("missing column tau_y (or option --tau_y);"
-				    " the columns are: %s", column_list(e,
-				    have, sizeof(have)));
-			die("missing column tau_y (or option --tau_y), or "
-			    "alpha, beta and E for tau_y = alpha |E|^beta; the "
-			    "columns are: %s", column_list(e, have,
-			    sizeof(have)));
+				erk_missing(e, "tau_y", "missing column tau_y "
+				    "(or option --tau_y)");
+			erk_missing(e, "tau_y,alpha,beta,E", "missing column "
+			    "tau_y (or option --tau_y), or alpha, beta and E "
+			    "for tau_y = alpha |E|^beta");
 		}
 		power_law = 1;
 	}
@@ -376,9 +358,8 @@ check_params(struct erk *e)
 		struct erk_param *p = &par[later[i]];
 
 		if ((p->flags & PAR_USED) && !erk_have(p))
-			die("missing column %s (or option --%s); the columns "
-			    "are: %s", p->colname, p->name, column_list(e, have,
-			    sizeof(have)));
+			erk_missing(e, p->colname, "missing column %s (or "
+			    "option --%s)", p->colname, p->name);
 	}
 	if (fluid == FL_BINGHAM) {
 		unused_column(e, &par[P_K], "K and n are read by --fluid "
