@@ -141,7 +141,7 @@ static void	annulus_record(struct erk *);
 static void	fail_type(struct erk *, int, int, enum slit_type, double);
 static double	bingham_slit(const struct hb_slit *, double, double);
 static double	bingham_annulus(const struct annulus *, double, double,
-		    const struct annulus_state *);
+		    const struct annulus_state *, double);
 static double	wall_rate(double, double);
 static void	put_pair(struct erk *, size_t, double, double);
 static void	put_state(struct erk *, const struct slit *, double,
@@ -684,10 +684,12 @@ bingham_slit(const struct hb_slit *h, double Q, double gw)
 
 static double
 bingham_annulus(const struct annulus *a, double Q, double gw,
-    const struct annulus_state *hb)
+    const struct annulus_state *hb, double ps)
 {
 	static struct annulus b;	/* keeps its quadrature rules */
 	struct annulus_state st;
+	struct hb_slit hs;
+	double pb, p0, C0;
 
 	b.U = a->U;
 	b.tau_y = a->tau_y;
@@ -695,9 +697,25 @@ bingham_annulus(const struct annulus *a, double Q, double gw,
 	b.n = 1;
 	b.ri = a->ri;
 	b.ro = a->ro;
-	/* from the Herschel-Bulkley flow, which is near */
-	if (!(b.K > 0 && isfinite(b.K)) || annulus_dpdx_from(&b, Q, hb->dpdx,
-	    hb->C, &st) != SLIT_OK)
+	if (!(b.K > 0 && isfinite(b.K)))
+		return NAN;
+	/*
+	 * The start: the Herschel-Bulkley flow; where the slit is close to
+	 * the annulus, the Bingham slit of this viscosity times what the
+	 * annulus made of the Herschel-Bulkley slit (the two fluids' slit
+	 * errors are closer still)
+	 */
+	p0 = hb->dpdx;
+	C0 = hb->C;
+	if (isfinite(ps) && ps != 0 && fabs(hb->dpdx / ps - 1) < 0.01) {
+		annulus_slit(&b, &hs);
+		pb = bingham_slit(&hs, Q, gw);
+		if (isfinite(pb) && hb->dpdx != 0) {
+			p0 = pb * (hb->dpdx / ps);
+			C0 = hb->C * (p0 / hb->dpdx);
+		}
+	}
+	if (annulus_dpdx_from(&b, Q, p0, C0, &st) != SLIT_OK)
 		return NAN;
 	return st.dpdx;
 }
@@ -913,7 +931,7 @@ annulus_record(struct erk *e)
 	if (fluid == FL_HB && st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_wi, st.gamma_wo);
 		erk_num(e, H_GW, gw);
-		put_pair(e, H_BING, bingham_annulus(&a, Q, gw, &st), st.dpdx);
+		put_pair(e, H_BING, bingham_annulus(&a, Q, gw, &st, ps), st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, a.tau_y);
