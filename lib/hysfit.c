@@ -279,6 +279,17 @@ seg_eval(const struct hys_model *m, const struct theta_map *tm,
 	for (i = i0; i < i1; i++) {
 		if (i > i0) {
 			h = d->t[i] - d->t[i - 1];
+			if (np == 0) {
+				/* the model alone: the integrator erpredict
+				 * and ercontrol use */
+				nsub = hys_step(m, s, &uf, h, d->x[i - 1],
+				    d->x[i], d->v[i - 1], d->v[i],
+				    d->u[i - 1], d->u[i]);
+				if (nsub < 0 || fabs(s[0]) > 1e100)
+					goto blowup;
+				a->nsub += nsub;
+				goto record;
+			}
 			nsub = hys_substeps(m, s, uf, h, d->v[i - 1], d->v[i]);
 			if (nsub < 0)
 				goto blowup;
@@ -295,7 +306,7 @@ seg_eval(const struct hys_model *m, const struct theta_map *tm,
 					    d->u[i - 1]) * rr;
 					if (isinf(m->eta))
 						dus = 0;
-					else if (np > 0 && tm->j[np - 1] < 0) {
+					else if (tm->j[np - 1] < 0) {
 						us = lag_step_deriv(uf, d->u[i - 1],
 						    us, m->eta, ti, &du_uf,
 						    &du_eta);
@@ -311,16 +322,8 @@ seg_eval(const struct hys_model *m, const struct theta_map *tm,
 					for (ii = 0; ii < 2 * np; ii++)
 						St[ii] = l == 0 ? S[ii] : S[ii] +
 						    c[l] * hs * KS[l - 1][ii];
-					if (np > 0)
-						stage(m, tm, st, St, x, v, us, dus,
-						    k[l], KS[l], NULL, NULL);
-					else {
-						struct hys_par q;
-
-						hys_at(m, us, &q);
-						(void)hys_rates(m->kind, &q, st, x,
-						    v, k[l]);
-					}
+					stage(m, tm, st, St, x, v, us, dus, k[l],
+					    KS[l], NULL, NULL);
 				}
 				for (jj = 0; jj < 2; jj++)
 					s[jj] += hs / 6 * (k[0][jj] + 2 * k[1][jj] +
@@ -332,7 +335,7 @@ seg_eval(const struct hys_model *m, const struct theta_map *tm,
 			a->nsub += nsub;
 			if (isinf(m->eta))
 				uf = d->u[i];
-			else if (np > 0 && tm->j[np - 1] < 0) {
+			else if (tm->j[np - 1] < 0) {
 				uf = lag_step_deriv(uf, d->u[i - 1], d->u[i],
 				    m->eta, h, &du_uf, &du_eta);
 				duf = du_uf * duf + du_eta;
@@ -343,6 +346,7 @@ seg_eval(const struct hys_model *m, const struct theta_map *tm,
 			    fabs(s[0]) > 1e100)
 				goto blowup;
 		}
+record:
 		if (np > 0)
 			stage(m, tm, s, S, d->x[i], d->v[i], uf, duf, kk, St, &f,
 			    g);
