@@ -108,7 +108,7 @@ static const char options_help[] =
 "                        10,20,50,100,200,500,1000)\n";
 
 static int	opt(int, const char *);
-static void	declare(int, char **);
+static size_t	declare(const char *const *);
 static void	run_merge(int, char **);
 static int	default_threads(void);
 static char	**split(const char *, int *);
@@ -130,7 +130,10 @@ static void	write_model(const struct cheb_sums *);
 static void	write_cv(struct erk *, const struct cheb_sums *, int);
 static void	sum_progress(double, double);
 
-static const struct erk_spec spec_template = {
+/* the options that choose the quantities: see declare() */
+static const int early[] = { OPT_VARS, OPT_TARGET, OPT_INVERSE, 0 };
+
+static const struct erk_spec spec = {
 	"erfit",
 	"usage: erfit --vars LIST --degree LIST [options] < records > model\n"
 	"       erfit --vars LIST --degree LIST --cv K [options] < records\n"
@@ -150,10 +153,8 @@ opt(int c, const char *arg)
 	switch (c) {
 	case OPT_VARS:
 	case OPT_TARGET:
-		return 0;	/* read before the options (prescan) */
 	case OPT_INVERSE:
-		inverse = 1;
-		return 0;
+		return 0;	/* read by declare() */
 	case OPT_METHOD:
 		if (strcmp(arg, "lsq") == 0)
 			method = CHEB_LSQ;
@@ -424,23 +425,27 @@ prepare(void)
 		erk_usage("--cv writes its table to standard output, not -o");
 }
 
-/* The quantities this run reads: parameters named by --vars, --target. */
-static void
-declare(int argc, char **argv)
+/*
+ * The quantities this run reads: parameters named by --vars, --target
+ * (val[] of early[]); from scratch each time (see erk_init_early).
+ */
+static size_t
+declare(const char *const *val)
 {
-	const char *vars;
+	const char *vars = val[0];
 	char **v;
 	int d, i;
 
-	vars = erk_prescan(argc, argv, NULL, "--vars");
-	target = erk_prescan(argc, argv, NULL, "--target");
-	for (i = 1; i < argc && target == NULL; i++)
-		if (strcmp(argv[i], "--inverse") == 0)
-			target = "E";
-	if (target == NULL)
-		target = "f";
+	for (d = 0; d < nnames; d++)
+		free(names[d]);
+	npar = 0;
+	nnames = nlag = 0;
+	cvvar = derive = p_t = p_x = -1;
+	memset(islag, 0, sizeof(islag));
+	inverse = val[2] != NULL;
+	target = val[1] ? val[1] : inverse ? "E" : "f";
 	if (vars == NULL)
-		return;
+		return npar;
 	v = split(vars, &nnames);
 	if (nnames > CHEB_MAXVAR)
 		erk_usage("--vars: at most %d variables", CHEB_MAXVAR);
@@ -473,6 +478,7 @@ declare(int argc, char **argv)
 	if (nlag)
 		p_t = erk_param_add(par, &npar, MAXPAR,
 		    "t", 0, "time, for the lagged variables");
+	return npar;
 }
 
 /* Variable d is lag(COL,RATE): it reads COL (and t). */
@@ -535,7 +541,6 @@ default_threads(void)
 int
 main(int argc, char **argv)
 {
-	struct erk_spec spec = spec_template;
 	struct cheb_sums sums[MAXRATE];
 	struct cheb_acc *acc[MAXRATE];
 	struct cheb_model m;
@@ -544,11 +549,8 @@ main(int argc, char **argv)
 	FILE *fp;
 	int r, nacc, best = 0, nth;
 
-	progname = "erfit";
-	declare(argc, argv);
-	spec.npar = npar;
 	cheb_model_init(&setup_m);
-	erk_init(&e, &spec, argc, argv);
+	erk_init_early(&e, &spec, early, declare, argc, argv);
 	if (merge) {
 		run_merge(argc - e.argi, argv + e.argi);
 		return 0;

@@ -794,6 +794,10 @@ static int hthreads = 2, hwindow = 1;
 static double hlag = NAN, hhmax;	/* hlag: NAN fit or none by rule */
 static const char *hcontrol, *hout, *hfix, *hstart, *hbound, *hvary;
 
+static size_t	hys_declare(const char *const *);
+/* the option that chooses a quantity: see hys_declare() */
+static const int hearly[] = { OPT_CONTROL, 0 };
+
 static const struct erk_spec hspec = {
 	"erident",
 	"usage: erident hysteresis --control COL|none [--model bouc-wen|spencer]"
@@ -835,6 +839,20 @@ static const struct erk_spec hspec = {
 	hpar, NHFIX, hopts, "o:", opt_hys
 };
 
+/* the control's column, a quantity unless --control none */
+static size_t
+hys_declare(const char *const *val)
+{
+	hcontrol = val[0];
+	nhpar = NHFIX;
+	h_u = -1;
+	if (hcontrol != NULL && strcmp(hcontrol, "none") != 0)
+		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
+		    PAR_REQUIRED | PAR_NOOPTION,
+		    "the control (--control)");
+	return nhpar;
+}
+
 static int
 opt_hys(int c, const char *arg)
 {
@@ -848,7 +866,7 @@ opt_hys(int c, const char *arg)
 			erk_usage("--model: bouc-wen or spencer, not '%s'", arg);
 		return 0;
 	case OPT_CONTROL:
-		return 0;	/* read before the options */
+		return 0;	/* read by hys_declare() */
 	case OPT_ORDER:
 		horder = (int)erk_parse_option_count("--order", arg, 1, 2);
 		return 0;
@@ -995,7 +1013,6 @@ hys_vary(struct hys_fit *F, const char *list, int order)
 static int
 run_hysteresis(int argc, char **argv)
 {
-	static struct erk_spec spec;
 	struct erk e;
 	struct hys_fit F;
 	struct hys_data d;
@@ -1005,14 +1022,7 @@ run_hysteresis(int argc, char **argv)
 	FILE *fp;
 	int j, k, hv;
 
-	hcontrol = erk_prescan(argc, argv, NULL, "--control");
-	if (hcontrol != NULL && strcmp(hcontrol, "none") != 0)
-		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
-		    PAR_REQUIRED | PAR_NOOPTION,
-		    "the control (--control)");
-	spec = hspec;		/* e keeps a pointer to it */
-	spec.npar = nhpar;
-	erk_init(&e, &spec, argc, argv);
+	erk_init_early(&e, &hspec, hearly, hys_declare, argc, argv);
 	if (hcontrol == NULL)
 		erk_usage("--control COL is needed (or --control none)");
 	if (e.argi < argc)

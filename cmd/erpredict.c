@@ -99,6 +99,7 @@ static const char options_help[] =
 "                        and the lagged control u_f too\n";
 
 static int	opt(int, const char *);
+static size_t	declare(const char *const *);
 static void	load(const char *, struct cheb_model *);
 static void	setup(void);
 static void	check_lags(void);
@@ -121,7 +122,10 @@ struct gap {
 static void	add_group(const char *, size_t, double, double, int);
 static void	write_summary(struct erk *);
 
-static const struct erk_spec spec_template = {
+/* the options that choose the quantities: see declare() */
+static const int early[] = { OPT_MODEL, OPT_FORWARD, OPT_SUMMARY_BY, 0 };
+
+static const struct erk_spec spec = {
 	"erpredict",
 	"usage: erpredict -m MODEL [options] < records\n"
 	"       erpredict -m MODEL --summary[-by COL] [options] < records\n"
@@ -143,14 +147,9 @@ opt(int c, const char *arg)
 	switch (c) {
 	case OPT_MODEL:
 	case OPT_FORWARD:
+		return 0;	/* read by declare() */
 	case OPT_SUMMARY_BY:
-		/* these were read before the options (erk_prescan), which
-		   knows only their full names */
-		if (arg != (c == OPT_MODEL ? model_path : c == OPT_FORWARD ?
-		    fwd_path : summary_by))
-			erk_usage("write -m/--model, --forward and --summary-by "
-			    "in full");
-		summary |= c == OPT_SUMMARY_BY;
+		summary = 1;
 		return 0;
 	case OPT_SUMMARY:
 		summary = 1;
@@ -216,7 +215,30 @@ load(const char *path, struct cheb_model *m)
 	fclose(fp);
 }
 
-/* units of the canonical names a model's variables usually have */
+/*
+ * The quantities this run reads, from the models (val[] of early[]: -m,
+ * --forward, --summary-by); from scratch each time (erk_init_early).
+ */
+static size_t
+declare(const char *const *val)
+{
+	model_path = val[0];
+	fwd_path = val[1];
+	summary_by = val[2];
+	npar = 0;
+	nlag = hysteretic = 0;
+	window = 1;
+	derive = p_target = p_t = p_x = p_group = p_lagt = p_v = p_u = -1;
+	memset(islag, 0, sizeof(islag));
+	if (model_path)
+		load(model_path, &model);
+	if (fwd_path)
+		load(fwd_path, &fwd);
+	if (model_path)
+		hysteretic ? hys_setup() : setup();
+	return npar;
+}
+
 /* The quantities this run reads. */
 static void
 setup(void)
@@ -270,24 +292,12 @@ setup(void)
 int
 main(int argc, char **argv)
 {
-	struct erk_spec spec = spec_template;
 	struct erk e;
 	char name[2][CHEB_NAMESZ + 8];
 	const char *outnames[2];
 	int d;
 
-	progname = "erpredict";
-	model_path = erk_prescan(argc, argv, "-m", "--model");
-	fwd_path = erk_prescan(argc, argv, NULL, "--forward");
-	summary_by = erk_prescan(argc, argv, NULL, "--summary-by");
-	if (model_path)
-		load(model_path, &model);
-	if (fwd_path)
-		load(fwd_path, &fwd);
-	if (model_path)
-		hysteretic ? hys_setup() : setup();
-	spec.npar = npar;
-	erk_init(&e, &spec, argc, argv);
+	erk_init_early(&e, &spec, early, declare, argc, argv);
 	if (model_path == NULL)
 		erk_usage("-m MODEL is needed");
 	if (hysteretic && (fwd_path || gridn[0] || refine || strict_bounds))

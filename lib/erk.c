@@ -1,9 +1,11 @@
 /*
- * The shared front end of the erkit programs: options, parameters, the
- * record loop, errors.  See erk.h for the shape of a program.
+ * The record half of the front end: reading up to the header, finding
+ * each quantity's column, the record loop with its window, pass-through
+ * of every input byte, appended result columns, and the error rules of
+ * DESIGN.md.  The options are in erk_opt.c; see erk.h for a program's
+ * shape.
  */
 #include <errno.h>
-#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -19,66 +21,12 @@
 #include "progress.h"
 #include "util.h"
 
-enum {
-	OPT_VERSION = 256, OPT_CSV, OPT_TSV, OPT_OCSV, OPT_OTSV, OPT_NAMES,
-	OPT_MAP, OPT_UNIT, OPT_REPLACE, OPT_PROGRESS, OPT_NO_PROGRESS,
-	OPT_PARAM = 2048	/* + index of the parameter */
-};
-
-static const struct option common_opts[] = {
-	{ "help", no_argument, NULL, 'h' },
-	{ "version", no_argument, NULL, OPT_VERSION },
-	{ "csv", no_argument, NULL, OPT_CSV },
-	{ "tsv", no_argument, NULL, OPT_TSV },
-	{ "delimiter", required_argument, NULL, 'd' },
-	{ "ocsv", no_argument, NULL, OPT_OCSV },
-	{ "otsv", no_argument, NULL, OPT_OTSV },
-	{ "names", required_argument, NULL, OPT_NAMES },
-	{ "map", required_argument, NULL, OPT_MAP },
-	{ "unit", required_argument, NULL, OPT_UNIT },
-	{ "precision", required_argument, NULL, 'p' },
-	{ "keep-going", no_argument, NULL, 'k' },
-	{ "replace", no_argument, NULL, OPT_REPLACE },
-	{ "progress", no_argument, NULL, OPT_PROGRESS },
-	{ "no-progress", no_argument, NULL, OPT_NO_PROGRESS },
-};
-#define NCOMMON (sizeof(common_opts) / sizeof(common_opts[0]))
-
-static const char common_help[] =
-"Common options (erkit(7)):\n"
-"  --csv, --tsv          input format (default: detected from the header)\n"
-"  -d, --delimiter C     CSV with delimiter C, e.g. ';'\n"
-"  --ocsv, --otsv        output format (default: the input's)\n"
-"  --names LIST          the input has no header line; its columns are LIST\n"
-"  --map NAME=COL,...    read quantity NAME from input column COL\n"
-"  --unit NAME=UNIT,...  input unit of a quantity: mm, mm/s, kN, kPa, mPa.s,\n"
-"                        l/min, ms, ... (applies to its column and option)\n"
-"  -p, --precision N     round results to N significant digits (default:\n"
-"                        the shortest decimal that reads back exactly)\n"
-"  -k, --keep-going      write bad records with empty results and a status\n"
-"                        column, count them, exit 1 at the end\n"
-"  --replace             overwrite result columns already in the input\n"
-"  --progress, --no-progress\n"
-"                        progress on stderr always, or never (default:\n"
-"                        when stderr is a terminal, stdout is not, and the\n"
-"                        job runs longer than a second)\n"
-"  -h, --help            show this help;  --version  show the version\n";
-
 static struct erk *current;	/* for the exit paths' flush */
 static double insize;		/* bytes of a regular file on stdin, or 0 */
 static volatile sig_atomic_t stop_signal;	/* a SIGTERM etc. to obey */
-/* option tables: static, so the exit paths inside getopt's loop leak nothing */
-#define MAXOPTS 128
-static struct option optbuf[MAXOPTS];
-static char shortbuf[64];
 
-static void	help(const struct erk_spec *);
 static void	flush_current(void);
 static void	write_failed(int);
-static void	apply_lists(struct erk *);
-static struct erk_param *find_param(const struct erk_spec *, const char *,
-		    size_t);
-static char	**split_names(const char *, size_t *);
 static int	read_header(struct erk *);
 static void	resolve(struct erk *);
 static void	write_header(struct erk *);
@@ -93,440 +41,17 @@ static void	bytes_append(char **, size_t *, size_t *, const char *,
 		    size_t);
 static int	parse_param(const struct rec_reader *, const struct erk_param *,
 		    double *, char *, size_t);
-static void	bad_option(const struct option *, const char *)
-		    __attribute__((noreturn));
-static const char *option_near(const struct option *, const char *, size_t);
 static const char *column_list(const struct erk *, char *, size_t);
-static void	check_value(const struct erk_param *);
-static int	close_stdout(void);
 static void	check_results(struct erk *);
 static size_t	utf8_len(const unsigned char *, size_t);
 static void	start_progress(void);
 static void	show_progress(const struct erk *);
 
-void
-erk_usage(const char *fmt, ...)
-{
-	va_list ap;
-	void (*hook)(void) = die_hook;
-
-	die_hook = NULL;
-	if (hook)	/* what was already made goes out first */
-		hook();
-	fflush(stdout);
-	progress_clear();
-	fprintf(stderr, "%s: ", progname);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fprintf(stderr, "\nTry '%s --help' for more information.\n", progname);
-	exit(2);
-}
-
-double
-erk_parse_option_number(const char *opt, const char *arg)
-{
-	char q[96];
-	double x;
-
-	switch (num_parse(arg, strlen(arg), &x)) {
-	case NUM_OK:
-		return x;
-	case NUM_EMPTY:
-		erk_usage("%s: missing value", opt);
-	case NUM_RANGE:
-		erk_quote(q, sizeof(q), arg, strlen(arg));
-		erk_usage("%s: out of range: %s", opt, q);
-	default:
-		erk_quote(q, sizeof(q), arg, strlen(arg));
-		erk_usage("%s: not a number: %s", opt, q);
-	}
-}
-
-/*
- * The one parser of whole numbers in options: the n bytes at s are an
- * optional '-' and decimal digits, nothing else (no space, no '+', no
- * exponent), from lo to hi.  0 with *v set, or -1.  Every count, size
- * and seed of every program comes through here, so "4294967298" is out
- * of range rather than 2 after a cast.
- */
-int
-erk_whole(const char *s, size_t n, long lo, long hi, long *v)
-{
-	unsigned long x = 0, lim;
-	size_t i = 0;
-	int neg = 0;
-
-	if (n > 0 && s[0] == '-') {
-		neg = 1;
-		i = 1;
-	}
-	if (i == n)
-		return -1;
-	lim = neg ? (unsigned long)LONG_MAX + 1 : (unsigned long)LONG_MAX;
-	for (; i < n; i++) {
-		if (s[i] < '0' || s[i] > '9')
-			return -1;
-		if (x > (lim - (unsigned long)(s[i] - '0')) / 10)
-			return -1;	/* beyond a long */
-		x = 10 * x + (unsigned long)(s[i] - '0');
-	}
-	if (neg)
-		*v = x == (unsigned long)LONG_MAX + 1 ? LONG_MIN : -(long)x;
-	else
-		*v = (long)x;
-	if (*v < lo || *v > hi)
-		return -1;
-	return 0;
-}
-
-/* A whole number option from lo to hi, or a usage error. */
-long
-erk_parse_option_count(const char *opt, const char *arg, long lo, long hi)
-{
-	long v;
-
-	if (erk_whole(arg, strlen(arg), lo, hi, &v) != 0)
-		erk_usage("%s: a whole number from %ld to %ld, not '%s'", opt,
-		    lo, hi, arg);
-	return v;
-}
-
-void
-erk_init(struct erk *e, const struct erk_spec *spec, int argc, char **argv)
-{
-	struct option *lo;
-	size_t nprog = 0, i, n;
-	char *so;
-	long v;
-	int c;
-
-	memset(e, 0, sizeof(*e));
-	e->spec = spec;
-	progname = spec->name;
-	/* a closed pipe downstream ends us quietly, whatever we inherited */
-	signal(SIGPIPE, SIG_DFL);
-
-	while (spec->longopts && spec->longopts[nprog].name)
-		nprog++;
-	n = NCOMMON + spec->npar + nprog + 1;
-	if (n > MAXOPTS || (spec->shortopts && strlen(spec->shortopts) >
-	    sizeof(shortbuf) - 8))
-		die("too many options (internal limit)");
-	lo = optbuf;
-	memcpy(lo, common_opts, sizeof(common_opts));
-	for (i = 0; i < spec->npar; i++) {
-		struct erk_param *p = &spec->par[i];
-
-		p->col = -1;
-		p->scale = 1;
-		p->value = p->def;
-		p->colname = p->name;
-		lo[NCOMMON + i].name = p->name;
-		lo[NCOMMON + i].has_arg = required_argument;
-		lo[NCOMMON + i].flag = NULL;
-		lo[NCOMMON + i].val = OPT_PARAM + (int)i;
-		if (p->flags & PAR_NOOPTION)	/* unreachable by name */
-			lo[NCOMMON + i].name = "\001";
-	}
-	for (i = 0; i < nprog; i++)
-		lo[NCOMMON + spec->npar + i] = spec->longopts[i];
-	memset(&lo[n - 1], 0, sizeof(lo[0]));
-	so = shortbuf;
-	strcpy(so, "hd:p:k");
-	if (spec->shortopts)
-		strcat(so, spec->shortopts);
-
-	opterr = 0;	/* our messages name the option and say what to try */
-	while ((c = getopt_long(argc, argv, so, lo, NULL)) != -1) {
-		switch (c) {
-		case 'h':
-			help(spec);
-			exit(close_stdout());
-		case OPT_VERSION:
-			printf("%s (erkit) %s\n", spec->name, ERKIT_VERSION);
-			exit(close_stdout());
-		case OPT_CSV:
-			e->ifmt = REC_CSV;
-			break;
-		case OPT_TSV:
-			e->ifmt = REC_TSV;
-			break;
-		case 'd':
-			if (strcmp(optarg, "\\t") == 0 ||
-			    strcmp(optarg, "tab") == 0)
-				optarg = "\t";
-			if (strlen(optarg) != 1 || *optarg == '"' ||
-			    *optarg == '\n' || *optarg == '\r')
-				erk_usage("-d: the delimiter must be one "
-				    "character other than a quote or a line "
-				    "end: '%s'", optarg);
-			e->ifmt = REC_CSV;
-			e->delim = *optarg;
-			break;
-		case OPT_OCSV:
-			e->ofmt = REC_CSV;
-			break;
-		case OPT_OTSV:
-			e->ofmt = REC_TSV;
-			break;
-		case OPT_NAMES:
-			e->names = split_names(optarg, &e->nnames);
-			e->have_names = 1;
-			break;
-		case OPT_MAP:
-		case OPT_UNIT: {
-			char **list = c == OPT_MAP ? &e->maps : &e->units;
-			size_t old = *list ? strlen(*list) : 0;
-
-			*list = xrealloc(*list, old + strlen(optarg) + 2);
-			if (old)
-				(*list)[old++] = ',';
-			strcpy(*list + old, optarg);
-			break;
-		}
-		case 'p':
-			if (erk_whole(optarg, strlen(optarg), 1, 17, &v) != 0)
-				erk_usage("-p: precision must be 1 to 17 "
-				    "significant digits: '%s'", optarg);
-			e->prec = (int)v;
-			break;
-		case 'k':
-			e->keep_going = 1;
-			break;
-		case OPT_REPLACE:
-			e->replace = 1;
-			break;
-		case OPT_PROGRESS:
-			progress_mode = PROGRESS_ON;
-			break;
-		case OPT_NO_PROGRESS:
-			progress_mode = PROGRESS_OFF;
-			break;
-		case '?':
-			bad_option(lo, argv[optind - 1]);
-		default:
-			if (c >= OPT_PARAM && c < OPT_PARAM + (int)spec->npar) {
-				struct erk_param *p = &spec->par[c - OPT_PARAM];
-				char oname[64];
-
-				snprintf(oname, sizeof(oname), "--%s", p->name);
-				p->value = erk_parse_option_number(oname,
-				    optarg);
-				p->optset = 1;
-				p->arg = optarg;
-			} else if (spec->opt == NULL || spec->opt(c, optarg))
-				erk_usage("unknown option");
-		}
-	}
-	e->argi = optind;
-	apply_lists(e);
-}
-
-/* --unit and --map: NAME=VALUE lists naming the program's quantities. */
-static void
-apply_lists(struct erk *e)
-{
-	char *list, *item, *eq, *save = NULL, buf[512];
-	struct erk_param *p;
-	double scale;
-	int k, r;
-	size_t i;
-
-	for (k = 0; k < 2; k++) {
-		list = k == 0 ? e->maps : e->units;
-		if (list == NULL)
-			continue;
-		for (item = strtok_r(list, ",", &save); item;
-		    item = strtok_r(NULL, ",", &save)) {
-			eq = strchr(item, '=');
-			if (eq == NULL || eq == item || eq[1] == '\0')
-				erk_usage("%s: expected NAME=%s, got '%s'",
-				    k ? "--unit" : "--map", k ? "UNIT" : "COLUMN",
-				    item);
-			p = find_param(e->spec, item, (size_t)(eq - item));
-			if (p == NULL) {
-				int n = 0;
-
-				buf[0] = '\0';
-				for (i = 0; i < e->spec->npar && n < 400; i++)
-					n += snprintf(buf + n, sizeof(buf) -
-					    (size_t)n, "%s%s", i ? ", " : "",
-					    e->spec->par[i].name);
-				const char *pn[MAXOPTS], *near;
-
-				for (i = 0; i < e->spec->npar && i < MAXOPTS;
-				    i++)
-					pn[i] = e->spec->par[i].name;
-				near = nearest_name(item, (size_t)(eq - item),
-				    pn, i);
-				erk_usage("%s: %s has no quantity '%.*s' (it "
-				    "has %s)%s%s%s", k ? "--unit" : "--map",
-				    e->spec->name, (int)(eq - item), item, buf,
-				    near ? "; did you mean " : "",
-				    near ? near : "", near ? "?" : "");
-			}
-			if (k == 0) {
-				p->colname = eq + 1;
-				continue;
-			}
-			r = unit_scale(p->dim, eq + 1, &scale);
-			if (r < 0)
-				erk_usage("--unit: %s '%s' for %s, which is in "
-				    "%s; known: %s", r == -1 ? "unknown unit" :
-				    "a unit of another kind", eq + 1, p->name,
-				    dim_unit(p->dim),
-				    dim_units(p->dim, buf, sizeof(buf)));
-			p->scale = scale;
-		}
-	}
-	for (i = 0; i < e->spec->npar; i++) {
-		p = &e->spec->par[i];
-		if (p->optset) {
-			p->value *= p->scale;
-			check_value(p);
-		}
-	}
-}
-
-/* stdio output (--help) must reach its destination too */
-static int
-close_stdout(void)
-{
-	if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout) != 0) {
-		fprintf(stderr, "%s: write error: %s\n", progname,
-		    strerror(errno));
-		return 1;
-	}
-	return 0;
-}
-
-/* An option's value obeys the same rules as the column's would. */
-static void
-check_value(const struct erk_param *p)
-{
-	char q[96];
-	double x = p->value;
-
-	erk_quote(q, sizeof(q), p->arg, strlen(p->arg));
-	if (!(p->flags & PAR_NONFINITE) && !isfinite(x))
-		erk_usage("--%s: not a finite number: %s", p->name, q);
-	if ((p->flags & PAR_POSITIVE) && !(x > 0))
-		erk_usage("--%s: must be > 0: %s", p->name, q);
-	if ((p->flags & PAR_NONNEG) && !(x >= 0))
-		erk_usage("--%s: must be >= 0: %s", p->name, q);
-}
-
-/* getopt_long said '?': tell an unknown option from a missing value. */
-static void
-bad_option(const struct option *lo, const char *arg)
-{
-	const struct option *lo0 = lo;
-	const char *near;
-	size_t n;
-
-	if (arg != NULL && strncmp(arg, "--", 2) == 0) {
-		arg += 2;
-		n = strcspn(arg, "=");
-		for (; lo->name; lo++)
-			if (strlen(lo->name) == n &&
-			    strncmp(lo->name, arg, n) == 0)
-				erk_usage("option --%s %s", lo->name,
-				    lo->has_arg ? "needs a value" :
-				    "takes no value");
-		near = option_near(lo0, arg, n);
-		if (near)
-			erk_usage("unknown option --%.*s; did you mean --%s?",
-			    (int)n, arg, near);
-		erk_usage("unknown or ambiguous option --%.*s", (int)n, arg);
-	}
-	if (optopt > 0 && optopt < 256 && strchr("dp", optopt))
-		erk_usage("option -%c needs a value", optopt);
-	if (optopt > 0 && optopt < 256)
-		erk_usage("unknown option -%c", optopt);
-	erk_usage("unknown option '%s'", arg ? arg : "");
-}
-
-/* the option name nearest to the n bytes at s, or NULL */
-static const char *
-option_near(const struct option *lo, const char *s, size_t n)
-{
-	const char *names[MAXOPTS];
-	size_t k = 0;
-
-	for (; lo->name && k < MAXOPTS; lo++)
-		if (lo->name[0] != '\001')
-			names[k++] = lo->name;
-	return nearest_name(s, n, names, k);
-}
-
-static struct erk_param *
-find_param(const struct erk_spec *spec, const char *name, size_t n)
-{
-	size_t i;
-
-	for (i = 0; i < spec->npar; i++)
-		if (strlen(spec->par[i].name) == n &&
-		    memcmp(spec->par[i].name, name, n) == 0)
-			return &spec->par[i];
-	return NULL;
-}
-
-static char **
-split_names(const char *s, size_t *n)
-{
-	char **v = NULL;
-	const char *p = s, *c;
-	size_t k = 0;
-
-	for (;;) {
-		c = strchr(p, ',');
-		v = xrealloc(v, (k + 1) * sizeof(*v));
-		v[k] = xmalloc(c ? (size_t)(c - p) + 1 : strlen(p) + 1);
-		memcpy(v[k], p, c ? (size_t)(c - p) : strlen(p) + 1);
-		if (c)
-			v[k][c - p] = '\0';
-		k++;
-		if (!c)
-			break;
-		p = c + 1;
-	}
-	*n = k;
-	return v;
-}
-
-static void
-help(const struct erk_spec *spec)
-{
-	size_t i;
-	char opt[40];
-
-	printf("%s\n", spec->synopsis);
-	if (spec->about)
-		printf("\n%s\n", spec->about);
-	if (spec->options)
-		printf("\nOptions:\n%s", spec->options);
-	if (spec->npar > 0)
-		printf("\nQuantities: each from the column of that name, or "
-		    "from --NAME VALUE\nfor every record (never both); units "
-		    "as shown unless --unit says:\n");
-	for (i = 0; i < spec->npar; i++) {
-		const struct erk_param *p = &spec->par[i];
-
-		if (p->flags & PAR_NOOPTION)
-			snprintf(opt, sizeof(opt), "%s (column)", p->name);
-		else
-			snprintf(opt, sizeof(opt), "--%s X", p->name);
-		printf("  %-20s  %s (%s)\n", opt, p->help, dim_unit(p->dim));
-	}
-	printf("\n%s\nSee %s(1) and erkit(7).\n", common_help, spec->name);
-}
-
 static void
 flush_current(void)
 {
 	if (current)
-		rec_flush(&current->out);
+		rec_flush(&current->impl.out);
 }
 
 /* A closed pipe is the reader's choice, not an error; anything else is. */
@@ -542,8 +67,8 @@ write_failed(int err)
 static int
 same_format(const struct erk *e)
 {
-	return e->out.fmt == e->in.fmt &&
-	    (e->in.fmt == REC_TSV || e->out.delim == e->in.delim);
+	return e->impl.out.fmt == e->impl.in.fmt &&
+	    (e->impl.in.fmt == REC_TSV || e->impl.out.delim == e->impl.in.delim);
 }
 
 /*
@@ -583,7 +108,7 @@ obey_stop(struct erk *e)
 
 	if (sig == 0)
 		return;
-	rec_flush(&e->out);
+	rec_flush(&e->impl.out);
 	catch_stops(0);
 	raise(sig);
 	_exit(128 + sig);
@@ -601,27 +126,27 @@ erk_open(struct erk *e)
 	current = e;
 	die_hook = flush_current;
 	rec_write_failed = write_failed;
-	rec_reader_init(&e->in, STDIN_FILENO, e->ifmt, e->delim);
-	rec_writer_init(&e->out, STDOUT_FILENO, REC_CSV, ',');
-	e->out.prec = e->prec;
-	for (i = 0; i < e->spec->npar; i++) {
-		struct erk_param *p = &e->spec->par[i];
+	rec_reader_init(&e->impl.in, STDIN_FILENO, e->impl.ifmt, e->impl.delim);
+	rec_writer_init(&e->impl.out, STDOUT_FILENO, REC_CSV, ',');
+	e->impl.out.prec = e->impl.prec;
+	for (i = 0; i < e->impl.spec.npar; i++) {
+		struct erk_param *p = &e->impl.spec.par[i];
 
 		if (p->optset && !(p->flags & PAR_USED))
 			erk_usage("--%s is not used in this mode", p->name);
 	}
-	e->nslot = 2 * (size_t)e->win + 2;
-	e->ring = xmalloc(e->nslot * sizeof(*e->ring));
-	memset(e->ring, 0, e->nslot * sizeof(*e->ring));
-	e->cur = -1;
-	e->cr = &e->in;
+	e->impl.nslot = 2 * (size_t)e->impl.win + 2;
+	e->impl.ring = xmalloc(e->impl.nslot * sizeof(*e->impl.ring));
+	memset(e->impl.ring, 0, e->impl.nslot * sizeof(*e->impl.ring));
+	e->impl.cur = -1;
+	e->impl.cr = &e->impl.in;
 	if (!e->readonly)
 		catch_stops(1);
 	if (!read_header(e))
 		return 0;
 	resolve(e);
 	if (e->readonly)
-		e->opened = 1;
+		e->impl.opened = 1;
 	start_progress();
 	return 1;
 }
@@ -650,7 +175,7 @@ show_progress(const struct erk *e)
 void
 erk_window(struct erk *e, int k)
 {
-	e->win = k > 0 ? k : 0;
+	e->impl.win = k > 0 ? k : 0;
 }
 
 /*
@@ -662,35 +187,35 @@ erk_no_input(struct erk *e)
 {
 	size_t i;
 
-	for (i = 0; i < e->spec->npar; i++)
-		if (e->spec->par[i].optset &&
-		    !(e->spec->par[i].flags & PAR_USED))
+	for (i = 0; i < e->impl.spec.npar; i++)
+		if (e->impl.spec.par[i].optset &&
+		    !(e->impl.spec.par[i].flags & PAR_USED))
 			erk_usage("--%s is not used in this mode",
-			    e->spec->par[i].name);
+			    e->impl.spec.par[i].name);
 	current = e;
 	die_hook = flush_current;
 	rec_write_failed = write_failed;
-	rec_reader_init(&e->in, STDIN_FILENO, REC_CSV, ',');
-	rec_writer_init(&e->out, STDOUT_FILENO, e->ofmt ? e->ofmt : REC_CSV,
-	    e->ofmt == REC_TSV ? '\t' : ',');
-	e->out.prec = e->prec;
-	e->nslot = 0;
-	e->ring = NULL;
-	e->cr = &e->in;
+	rec_reader_init(&e->impl.in, STDIN_FILENO, REC_CSV, ',');
+	rec_writer_init(&e->impl.out, STDOUT_FILENO, e->impl.ofmt ? e->impl.ofmt : REC_CSV,
+	    e->impl.ofmt == REC_TSV ? '\t' : ',');
+	e->impl.out.prec = e->impl.prec;
+	e->impl.nslot = 0;
+	e->impl.ring = NULL;
+	e->impl.cr = &e->impl.in;
 	e->nopass = 1;
-	e->opened = 1;
+	e->impl.opened = 1;
 }
 
 /* The text of quantity p's column in the current record (labels, groups). */
 const char *
 erk_text(const struct erk *e, const struct erk_param *p, size_t *len)
 {
-	if (p->col < 0 || e->cr->nf != e->nnames) {
+	if (p->col < 0 || e->impl.cr->nf != e->nnames) {
 		*len = 0;
 		return "";
 	}
-	*len = e->cr->f[p->col].vlen;
-	return e->cr->f[p->col].v;
+	*len = e->impl.cr->f[p->col].vlen;
+	return e->impl.cr->f[p->col].v;
 }
 
 /*
@@ -702,37 +227,37 @@ erk_columns(struct erk *e, const char *const *outnames, size_t nout)
 {
 	size_t i, j;
 
-	int status = e->keep_going && !e->readonly;
+	int status = e->impl.keep_going && !e->readonly;
 
 	if (e->readonly)	/* rows made after reading (summaries) */
 		e->nopass = 1;
-	e->nout = nout + (status ? 1 : 0);
-	e->onames = xmalloc((e->nout + 1) * sizeof(*e->onames));
+	e->impl.nout = nout + (status ? 1 : 0);
+	e->impl.onames = xmalloc((e->impl.nout + 1) * sizeof(*e->impl.onames));
 	for (i = 0; i < nout; i++)
-		e->onames[i] = outnames[i];
+		e->impl.onames[i] = outnames[i];
 	if (status)
-		e->onames[nout] = "status";
-	e->cells = xmalloc((e->nout + 1) * sizeof(*e->cells));
-	e->orepl = xmalloc((e->nout + 1) * sizeof(*e->orepl));
-	e->irepl = xmalloc((e->nnames + 1) * sizeof(*e->irepl));
+		e->impl.onames[nout] = "status";
+	e->impl.cells = xmalloc((e->impl.nout + 1) * sizeof(*e->impl.cells));
+	e->impl.orepl = xmalloc((e->impl.nout + 1) * sizeof(*e->impl.orepl));
+	e->impl.irepl = xmalloc((e->nnames + 1) * sizeof(*e->impl.irepl));
 	for (j = 0; j < e->nnames; j++)
-		e->irepl[j] = -1;
-	for (i = 0; i < e->nout; i++) {
-		e->orepl[i] = -1;
-		for (j = 0; e->onames[i] && j < e->nnames && !e->nopass; j++) {
-			if (strcmp(e->names[j], e->onames[i]) != 0)
+		e->impl.irepl[j] = -1;
+	for (i = 0; i < e->impl.nout; i++) {
+		e->impl.orepl[i] = -1;
+		for (j = 0; e->impl.onames[i] && j < e->nnames && !e->nopass; j++) {
+			if (strcmp(e->names[j], e->impl.onames[i]) != 0)
 				continue;
-			if (!e->replace)
+			if (!e->impl.replace)
 				die("column %s is already in the input (use "
-				    "--replace to overwrite it)", e->onames[i]);
-			if (e->orepl[i] < 0) {
-				e->orepl[i] = (int)j;
-				e->irepl[j] = (int)i;
+				    "--replace to overwrite it)", e->impl.onames[i]);
+			if (e->impl.orepl[i] < 0) {
+				e->impl.orepl[i] = (int)j;
+				e->impl.irepl[j] = (int)i;
 			}
 		}
 	}
 	write_header(e);
-	e->opened = 1;
+	e->impl.opened = 1;
 }
 
 /*
@@ -747,34 +272,34 @@ read_header(struct erk *e)
 	size_t i;
 
 	for (;;) {
-		k = rec_read(&e->in);
+		k = rec_read(&e->impl.in);
 		if (k == REC_EOF)
 			return 0;
 		if (k == REC_COMMENT || k == REC_BLANK) {
 			if (!e->readonly) {
-				rec_put(&e->out, e->in.raw, e->in.rawlen);
-				rec_eol(&e->out);
+				rec_put(&e->impl.out, e->impl.in.raw, e->impl.in.rawlen);
+				rec_eol(&e->impl.out);
 			}
 			continue;
 		}
 		break;
 	}
-	e->out.fmt = e->ofmt ? e->ofmt : e->in.fmt;
-	e->out.delim = e->ofmt == REC_CSV ? ',' : e->in.delim;
-	if (e->have_names) {
-		e->held = k;	/* the first record: erk_next takes it */
+	e->impl.out.fmt = e->impl.ofmt ? e->impl.ofmt : e->impl.in.fmt;
+	e->impl.out.delim = e->impl.ofmt == REC_CSV ? ',' : e->impl.in.delim;
+	if (e->impl.have_names) {
+		e->impl.held = k;	/* the first record: erk_next takes it */
 		return 1;
 	}
 	if (k == REC_ERROR) {
-		rec_flush(&e->out);
-		die("line %ld: %s", e->in.line, e->in.err);
+		rec_flush(&e->impl.out);
+		die("line %ld: %s", e->impl.in.line, e->impl.in.err);
 	}
-	e->names = xmalloc((e->in.nf + 1) * sizeof(*e->names));
-	e->nnames = e->in.nf;
-	for (i = 0; i < e->in.nf; i++) {
-		e->names[i] = xmalloc(e->in.f[i].vlen + 1);
-		memcpy(e->names[i], e->in.f[i].v, e->in.f[i].vlen);
-		e->names[i][e->in.f[i].vlen] = '\0';
+	e->names = xmalloc((e->impl.in.nf + 1) * sizeof(*e->names));
+	e->nnames = e->impl.in.nf;
+	for (i = 0; i < e->impl.in.nf; i++) {
+		e->names[i] = xmalloc(e->impl.in.f[i].vlen + 1);
+		memcpy(e->names[i], e->impl.in.f[i].v, e->impl.in.f[i].vlen);
+		e->names[i][e->impl.in.f[i].vlen] = '\0';
 	}
 	return 1;
 }
@@ -836,8 +361,8 @@ resolve(struct erk *e)
 	size_t i, j;
 	int col;
 
-	for (i = 0; i < e->spec->npar; i++) {
-		struct erk_param *p = &e->spec->par[i];
+	for (i = 0; i < e->impl.spec.npar; i++) {
+		struct erk_param *p = &e->impl.spec.par[i];
 
 		if (!(p->flags & PAR_USED))
 			continue;
@@ -873,24 +398,24 @@ write_header(struct erk *e)
 
 	if (e->nopass) {
 		/* results only */
-	} else if (e->have_names || !same_format(e)) {
+	} else if (e->impl.have_names || !same_format(e)) {
 		for (i = 0; i < e->nnames; i++) {
 			if (i > 0)
-				rec_sep(&e->out);
-			rec_put_field(&e->out, e->names[i],
+				rec_sep(&e->impl.out);
+			rec_put_field(&e->impl.out, e->names[i],
 			    strlen(e->names[i]));
 		}
 	} else
-		rec_put(&e->out, e->in.raw, e->in.rawlen);
-	for (i = 0, first = 1; i < e->nout; i++) {
-		if (e->orepl[i] >= 0 || e->onames[i] == NULL)
+		rec_put(&e->impl.out, e->impl.in.raw, e->impl.in.rawlen);
+	for (i = 0, first = 1; i < e->impl.nout; i++) {
+		if (e->impl.orepl[i] >= 0 || e->impl.onames[i] == NULL)
 			continue;
 		if (!first || (!e->nopass && e->nnames > 0))
-			rec_sep(&e->out);
+			rec_sep(&e->impl.out);
 		first = 0;
-		rec_put_field(&e->out, e->onames[i], strlen(e->onames[i]));
+		rec_put_field(&e->impl.out, e->impl.onames[i], strlen(e->impl.onames[i]));
 	}
-	rec_eol(&e->out);
+	rec_eol(&e->impl.out);
 }
 
 /* Read ahead until the window around the next record is full. */
@@ -900,43 +425,43 @@ fill_window(struct erk *e)
 	struct erk_slot *sl;
 	int k;
 
-	while (!e->eof && e->head <= e->cur + e->win) {
-		if (e->held) {	/* read while looking for a header */
-			k = e->held;
-			e->held = 0;
+	while (!e->impl.eof && e->impl.head <= e->impl.cur + e->impl.win) {
+		if (e->impl.held) {	/* read while looking for a header */
+			k = e->impl.held;
+			e->impl.held = 0;
 		} else
-			k = rec_read(&e->in);
+			k = rec_read(&e->impl.in);
 		if (k == REC_EOF) {
-			e->eof = 1;
+			e->impl.eof = 1;
 			break;
 		}
 		if (k == REC_COMMENT || k == REC_BLANK) {
 			if (!e->readonly) {
-				bytes_append(&e->pend, &e->pendlen,
-				    &e->pendcap, e->in.raw, e->in.rawlen);
-				bytes_append(&e->pend, &e->pendlen,
-				    &e->pendcap, "\n", 1);
+				bytes_append(&e->impl.pend, &e->impl.pendlen,
+				    &e->impl.pendcap, e->impl.in.raw, e->impl.in.rawlen);
+				bytes_append(&e->impl.pend, &e->impl.pendlen,
+				    &e->impl.pendcap, "\n", 1);
 			}
 			continue;
 		}
-		sl = &e->ring[(size_t)e->head % e->nslot];
-		rec_swap(&e->in, &sl->r);
+		sl = &e->impl.ring[(size_t)e->impl.head % e->impl.nslot];
+		rec_swap(&e->impl.in, &sl->r);
 		sl->kind = k;
 		/* the waiting lines go out just before this record */
 		{
 			char *t = sl->pre;
 			size_t tc = sl->precap;
 
-			sl->pre = e->pend;
-			sl->prelen = e->pendlen;
-			sl->precap = e->pendcap;
-			e->pend = t;
-			e->pendcap = tc;
-			e->pendlen = 0;
+			sl->pre = e->impl.pend;
+			sl->prelen = e->impl.pendlen;
+			sl->precap = e->impl.pendcap;
+			e->impl.pend = t;
+			e->impl.pendcap = tc;
+			e->impl.pendlen = 0;
 		}
-		e->head++;
+		e->impl.head++;
 	}
-	return e->cur < e->head;
+	return e->impl.cur < e->impl.head;
 }
 
 static void
@@ -959,43 +484,43 @@ erk_next(struct erk *e)
 	char msg[128];
 	size_t i;
 
-	if (!e->opened)
+	if (!e->impl.opened)
 		return 0;
 	for (;;) {
 		obey_stop(e);
-		e->rowsout = 0;
-		e->cur++;
+		e->impl.rowsout = 0;
+		e->impl.cur++;
 		if (!fill_window(e)) {
 			progress_count((double)e->nrec, insize > 0 ? 1 : -1);
 			progress_done();
 			/* comments and blank lines after the last record */
-			rec_put(&e->out, e->pend, e->pendlen);
-			e->pendlen = 0;
-			rec_flush(&e->out);
+			rec_put(&e->impl.out, e->impl.pend, e->impl.pendlen);
+			e->impl.pendlen = 0;
+			rec_flush(&e->impl.out);
 			obey_stop(e);
 			catch_stops(0);	/* what follows may take long */
 			return 0;
 		}
-		sl = &e->ring[(size_t)e->cur % e->nslot];
-		e->cr = &sl->r;
+		sl = &e->impl.ring[(size_t)e->impl.cur % e->impl.nslot];
+		e->impl.cr = &sl->r;
 		if (sl->prelen > 0) {
-			rec_put(&e->out, sl->pre, sl->prelen);
+			rec_put(&e->impl.out, sl->pre, sl->prelen);
 			sl->prelen = 0;
 		}
 		e->nrec++;
 		if ((e->nrec & 1023) == 0)
 			show_progress(e);
-		e->failed = 0;
-		for (i = 0; i < e->nout; i++)
-			e->cells[i].kind = CELL_EMPTY;
+		e->impl.failed = 0;
+		for (i = 0; i < e->impl.nout; i++)
+			e->impl.cells[i].kind = CELL_EMPTY;
 		if (sl->kind == REC_ERROR) {
-			bad_record(e, e->cr->err);
+			bad_record(e, e->impl.cr->err);
 			continue;
 		}
-		if (e->cr->nf != e->nnames) {
+		if (e->impl.cr->nf != e->nnames) {
 			snprintf(msg, sizeof(msg), "%zu field%s, but %s %zu",
-			    e->cr->nf, e->cr->nf == 1 ? "" : "s",
-			    e->have_names ? "--names gives" : "the header has",
+			    e->impl.cr->nf, e->impl.cr->nf == 1 ? "" : "s",
+			    e->impl.have_names ? "--names gives" : "the header has",
 			    e->nnames);
 			bad_record(e, msg);
 			continue;
@@ -1008,15 +533,15 @@ erk_next(struct erk *e)
 static void
 bad_record(struct erk *e, const char *why)
 {
-	e->failed = 1;
-	snprintf(e->msg, sizeof(e->msg), "%s", why);
-	if (!e->keep_going) {
-		rec_flush(&e->out);
-		die("line %ld: %s", e->cr->line, why);
+	e->impl.failed = 1;
+	snprintf(e->impl.msg, sizeof(e->impl.msg), "%s", why);
+	if (!e->impl.keep_going) {
+		rec_flush(&e->impl.out);
+		die("line %ld: %s", e->impl.cr->line, why);
 	}
-	e->nbad++;
+	e->impl.nbad++;
 	if (e->readonly)
-		warnx("line %ld: %s (skipped)", e->cr->line, why);
+		warnx("line %ld: %s (skipped)", e->impl.cr->line, why);
 	else
 		write_record(e, 1);
 }
@@ -1068,11 +593,11 @@ erk_get(struct erk *e, struct erk_param *p)
 	char msg[160];
 	double x;
 
-	if (e->failed)
+	if (e->impl.failed)
 		return NAN;
 	if (p->col < 0)
 		return p->value;
-	if (parse_param(e->cr, p, &x, msg, sizeof(msg)) != 0) {
+	if (parse_param(e->impl.cr, p, &x, msg, sizeof(msg)) != 0) {
 		erk_fail(e, p, "%s", msg);
 		return NAN;
 	}
@@ -1084,15 +609,15 @@ erk_get_rel(struct erk *e, struct erk_param *p, int j, double *x)
 {
 	const struct erk_slot *sl;
 	char msg[160];
-	long n = e->cur + j;
+	long n = e->impl.cur + j;
 
-	if (j < -e->win || j > e->win || n < 0 || n >= e->head)
+	if (j < -e->impl.win || j > e->impl.win || n < 0 || n >= e->impl.head)
 		return -1;
 	if (p->col < 0) {
 		*x = p->value;
 		return 0;
 	}
-	sl = &e->ring[(size_t)n % e->nslot];
+	sl = &e->impl.ring[(size_t)n % e->impl.nslot];
 	if (sl->kind != REC_DATA || sl->r.nf != e->nnames)
 		return -1;
 	return parse_param(&sl->r, p, x, msg, sizeof(msg));
@@ -1106,12 +631,12 @@ erk_velocity(struct erk *e, struct erk_param *tp, struct erk_param *xp,
 	size_t n = 1, lo = 64, hi = 64;
 	int j;
 
-	if (w < 1 || w > e->win || w > 64)
+	if (w < 1 || w > e->impl.win || w > 64)
 		die("internal error: velocity window %d outside the record "
-		    "window %d", w, e->win);
+		    "window %d", w, e->impl.win);
 	t[64] = erk_get(e, tp);	/* the current record's own errors first */
 	x[64] = erk_get(e, xp);
-	if (e->failed)
+	if (e->impl.failed)
 		return NAN;
 	/*
 	 * Outwards from the record, as long as time increases: records of
@@ -1148,74 +673,74 @@ erk_fail(struct erk *e, const struct erk_param *p, const char *fmt, ...)
 	va_list ap;
 	int n = 0;
 
-	if (e->failed)
+	if (e->impl.failed)
 		return;	/* the first reason is the one to fix */
-	e->failed = 1;
-	e->failcol = p != NULL;
+	e->impl.failed = 1;
+	e->impl.failcol = p != NULL;
 	if (p)
-		n = snprintf(e->msg, sizeof(e->msg), "column %s: ",
+		n = snprintf(e->impl.msg, sizeof(e->impl.msg), "column %s: ",
 		    p->colname);
 	va_start(ap, fmt);
-	vsnprintf(e->msg + n, sizeof(e->msg) - (size_t)n, fmt, ap);
+	vsnprintf(e->impl.msg + n, sizeof(e->impl.msg) - (size_t)n, fmt, ap);
 	va_end(ap);
 }
 
 int
 erk_failed(const struct erk *e)
 {
-	return e->failed;
+	return e->impl.failed;
 }
 
 /* the input line where the current record starts */
 long
 erk_line(const struct erk *e)
 {
-	return e->cr->line;
+	return e->impl.cr->line;
 }
 
 void
 erk_num(struct erk *e, size_t i, double x)
 {
-	e->cells[i].kind = CELL_NUM;
-	e->cells[i].x = x;
+	e->impl.cells[i].kind = CELL_NUM;
+	e->impl.cells[i].x = x;
 }
 
 /* A count: a whole number, never rounded by -p. */
 void
 erk_count(struct erk *e, size_t i, double n)
 {
-	e->cells[i].kind = CELL_COUNT;
-	e->cells[i].x = n;
+	e->impl.cells[i].kind = CELL_COUNT;
+	e->impl.cells[i].x = n;
 }
 
 /* A number, or an empty field where the value is not defined (NaN). */
 void
 erk_num_or_empty(struct erk *e, size_t i, double x)
 {
-	e->cells[i].kind = isnan(x) ? CELL_EMPTY : CELL_NUM;
-	e->cells[i].x = x;
+	e->impl.cells[i].kind = isnan(x) ? CELL_EMPTY : CELL_NUM;
+	e->impl.cells[i].x = x;
 }
 
 void
 erk_str(struct erk *e, size_t i, const char *s)
 {
-	e->cells[i].kind = CELL_STR;
-	e->cells[i].s = s;
+	e->impl.cells[i].kind = CELL_STR;
+	e->impl.cells[i].s = s;
 }
 
 static void
 put_cell(struct erk *e, const struct erk_cell *c)
 {
 	if (c->kind == CELL_NUM)
-		rec_put_num(&e->out, c->x);
+		rec_put_num(&e->impl.out, c->x);
 	else if (c->kind == CELL_COUNT) {
 		char b[32];
 
 		snprintf(b, sizeof(b), "%.0f", c->x);
-		rec_put(&e->out, b, strlen(b));
+		rec_put(&e->impl.out, b, strlen(b));
 	}
 	else if (c->kind == CELL_STR)
-		rec_put_field(&e->out, c->s, strlen(c->s));
+		rec_put_field(&e->impl.out, c->s, strlen(c->s));
 }
 
 /*
@@ -1225,47 +750,47 @@ put_cell(struct erk *e, const struct erk_cell *c)
 static void
 write_record(struct erk *e, int asis)
 {
-	const struct rec_reader *r = e->cr;
+	const struct rec_reader *r = e->impl.cr;
 	size_t i;
 	int same = same_format(e), plain = !asis;
 
-	if (e->failed)
-		for (i = 0; i < e->nout; i++)
-			e->cells[i].kind = CELL_EMPTY;
-	if (e->keep_going)
-		erk_str(e, e->nout - 1, e->failed ? e->msg : "ok");
-	for (i = 0; i < e->nout && plain; i++)
-		plain = e->orepl[i] < 0;
+	if (e->impl.failed)
+		for (i = 0; i < e->impl.nout; i++)
+			e->impl.cells[i].kind = CELL_EMPTY;
+	if (e->impl.keep_going)
+		erk_str(e, e->impl.nout - 1, e->impl.failed ? e->impl.msg : "ok");
+	for (i = 0; i < e->impl.nout && plain; i++)
+		plain = e->impl.orepl[i] < 0;
 	if (e->nopass) {	/* rows went out by erk_row; a bad one now */
-		if (e->failed)
+		if (e->impl.failed)
 			erk_row(e);
 		return;
 	}
 	if (asis)
-		rec_put(&e->out, r->raw, r->rawlen);
+		rec_put(&e->impl.out, r->raw, r->rawlen);
 	else if (plain)
-		rec_write_fields(&e->out, r, same);
+		rec_write_fields(&e->impl.out, r, same);
 	else {
 		for (i = 0; i < r->nf; i++) {
 			if (i > 0)
-				rec_sep(&e->out);
-			if (e->irepl[i] >= 0)
-				put_cell(e, &e->cells[e->irepl[i]]);
+				rec_sep(&e->impl.out);
+			if (e->impl.irepl[i] >= 0)
+				put_cell(e, &e->impl.cells[e->impl.irepl[i]]);
 			else if (same)
-				rec_put(&e->out, r->raw + r->f[i].roff,
+				rec_put(&e->impl.out, r->raw + r->f[i].roff,
 				    r->f[i].rlen);
 			else
-				rec_put_field(&e->out, r->f[i].v,
+				rec_put_field(&e->impl.out, r->f[i].v,
 				    r->f[i].vlen);
 		}
 	}
-	for (i = 0; i < e->nout; i++) {
-		if ((!asis && e->orepl[i] >= 0) || e->onames[i] == NULL)
+	for (i = 0; i < e->impl.nout; i++) {
+		if ((!asis && e->impl.orepl[i] >= 0) || e->impl.onames[i] == NULL)
 			continue;
-		rec_sep(&e->out);
-		put_cell(e, &e->cells[i]);
+		rec_sep(&e->impl.out);
+		put_cell(e, &e->impl.cells[i]);
 	}
-	rec_eol(&e->out);
+	rec_eol(&e->impl.out);
 }
 
 /*
@@ -1279,17 +804,17 @@ erk_row(struct erk *e)
 
 	int first = 1;
 
-	if (e->keep_going && !e->readonly && !e->failed)
-		erk_str(e, e->nout - 1, "ok");
-	for (i = 0; i < e->nout; i++) {
-		if (e->onames[i] == NULL)
+	if (e->impl.keep_going && !e->readonly && !e->impl.failed)
+		erk_str(e, e->impl.nout - 1, "ok");
+	for (i = 0; i < e->impl.nout; i++) {
+		if (e->impl.onames[i] == NULL)
 			continue;
 		if (!first)
-			rec_sep(&e->out);
+			rec_sep(&e->impl.out);
 		first = 0;
-		put_cell(e, &e->cells[i]);
+		put_cell(e, &e->impl.cells[i]);
 	}
-	rec_eol(&e->out);
+	rec_eol(&e->impl.out);
 }
 
 /*
@@ -1300,14 +825,14 @@ void
 erk_record_row(struct erk *e)
 {
 	write_record(e, 0);
-	e->rowsout = 1;
+	e->impl.rowsout = 1;
 }
 
 /* A blank line: gnuplot's block separator. */
 void
 erk_blank(struct erk *e)
 {
-	rec_eol(&e->out);
+	rec_eol(&e->impl.out);
 }
 
 /* A result that overflowed, or NaN, is an error, never a number. */
@@ -1317,17 +842,17 @@ check_results(struct erk *e)
 	size_t i;
 	double x;
 
-	for (i = 0; i < e->nout; i++) {
-		x = e->cells[i].x;
-		if (e->cells[i].kind != CELL_NUM || e->onames[i] == NULL ||
+	for (i = 0; i < e->impl.nout; i++) {
+		x = e->impl.cells[i].x;
+		if (e->impl.cells[i].kind != CELL_NUM || e->impl.onames[i] == NULL ||
 		    isfinite(x))
 			continue;
 		if (isnan(x))
 			erk_fail(e, NULL, "result %s not defined (nan)",
-			    e->onames[i]);
+			    e->impl.onames[i]);
 		else
 			erk_fail(e, NULL, "result %s out of range (%s)",
-			    e->onames[i], x > 0 ? "inf" : "-inf");
+			    e->impl.onames[i], x > 0 ? "inf" : "-inf");
 		return;
 	}
 }
@@ -1335,19 +860,19 @@ check_results(struct erk *e)
 void
 erk_emit(struct erk *e)
 {
-	if (!e->failed && !e->rowsout && !e->readonly)
+	if (!e->impl.failed && !e->impl.rowsout && !e->readonly)
 		check_results(e);
-	if (e->failed) {
-		if (!e->keep_going) {
-			rec_flush(&e->out);
-			die("line %ld%s %s", e->cr->line, e->failcol ? "," : ":",
-			    e->msg);
+	if (e->impl.failed) {
+		if (!e->impl.keep_going) {
+			rec_flush(&e->impl.out);
+			die("line %ld%s %s", e->impl.cr->line, e->impl.failcol ? "," : ":",
+			    e->impl.msg);
 		}
-		e->nbad++;
+		e->impl.nbad++;
 		if (e->readonly)
-			warnx("line %ld%s %s (skipped)", e->cr->line,
-			    e->failcol ? "," : ":", e->msg);
-	} else if (e->rowsout)
+			warnx("line %ld%s %s (skipped)", e->impl.cr->line,
+			    e->impl.failcol ? "," : ":", e->impl.msg);
+	} else if (e->impl.rowsout)
 		return;	/* its rows went out with erk_record_row */
 	if (!e->readonly)
 		write_record(e, 0);
@@ -1358,35 +883,35 @@ erk_close(struct erk *e)
 {
 	size_t i;
 
-	if (rec_flush(&e->out) != 0)
+	if (rec_flush(&e->impl.out) != 0)
 		return 1;
-	if (e->nbad > 0)
-		warnx("%ld bad record%s of %ld", e->nbad,
-		    e->nbad == 1 ? "" : "s", e->nrec);
-	rec_reader_free(&e->in);
-	rec_writer_free(&e->out);
-	for (i = 0; i < e->nslot; i++) {
+	if (e->impl.nbad > 0)
+		warnx("%ld bad record%s of %ld", e->impl.nbad,
+		    e->impl.nbad == 1 ? "" : "s", e->nrec);
+	rec_reader_free(&e->impl.in);
+	rec_writer_free(&e->impl.out);
+	for (i = 0; i < e->impl.nslot; i++) {
 		/* the slots hold only record buffers */
-		free(e->ring[i].r.raw);
-		free(e->ring[i].r.val);
-		free(e->ring[i].r.f);
-		free(e->ring[i].r.voff);
-		free(e->ring[i].pre);
+		free(e->impl.ring[i].r.raw);
+		free(e->impl.ring[i].r.val);
+		free(e->impl.ring[i].r.f);
+		free(e->impl.ring[i].r.voff);
+		free(e->impl.ring[i].pre);
 	}
-	free(e->ring);
-	free(e->pend);
+	free(e->impl.ring);
+	free(e->impl.pend);
 	for (i = 0; i < e->nnames; i++)
 		free(e->names[i]);
 	free(e->names);
-	free(e->onames);
-	free(e->cells);
-	free(e->orepl);
-	free(e->irepl);
-	free(e->maps);
-	free(e->units);
+	free(e->impl.onames);
+	free(e->impl.cells);
+	free(e->impl.orepl);
+	free(e->impl.irepl);
+	free(e->impl.maps);
+	free(e->impl.units);
 	current = NULL;
 	die_hook = NULL;
-	return e->nbad > 0;
+	return e->impl.nbad > 0;
 }
 
 /*
@@ -1453,47 +978,4 @@ erk_quote(char *buf, size_t size, const char *s, size_t n)
 	if (i < n)
 		o += (size_t)snprintf(buf + o, size - o, "...");
 	snprintf(buf + o, size - o, "\"");
-}
-
-const char *
-erk_prescan(int argc, char **argv, const char *shortopt, const char *longopt)
-{
-	size_t n = strlen(longopt);
-	int i;
-
-	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--") == 0)
-			break;
-		if (i + 1 < argc && (strcmp(argv[i], longopt) == 0 ||
-		    (shortopt && strcmp(argv[i], shortopt) == 0)))
-			return argv[i + 1];
-		if (strncmp(argv[i], longopt, n) == 0 && argv[i][n] == '=')
-			return argv[i] + n + 1;
-		if (shortopt && strncmp(argv[i], shortopt, 2) == 0 &&
-		    argv[i][2] != '\0' && argv[i][1] != '-')
-			return argv[i] + 2;
-	}
-	return NULL;
-}
-
-int
-erk_param_add(struct erk_param *par, size_t *npar, size_t max,
-    const char *name, int flags, const char *help)
-{
-	size_t i;
-
-	for (i = 0; i < *npar; i++)
-		if (strcmp(par[i].name, name) == 0) {
-			par[i].flags |= flags;
-			return (int)i;
-		}
-	if (*npar == max)
-		die("too many quantities");
-	memset(&par[*npar], 0, sizeof(par[0]));
-	par[*npar].name = name;
-	par[*npar].dim = dim_of_name(name);
-	par[*npar].flags = flags | PAR_USED;
-	par[*npar].def = NAN;
-	par[*npar].help = help;
-	return (int)(*npar)++;
 }

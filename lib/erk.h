@@ -4,10 +4,10 @@
  * pass-through of every input byte, appended result columns, and the
  * error rules of DESIGN.md (line and column named, keep-going, exit codes).
  *
- * A program declares its parameters and result columns, then:
+ * A program declares its parameters, options and result columns, then:
  *
- *	erk_init(&e, &spec, argc, argv);
- *	if (erk_open(&e))	(0: empty input)
+ *	erk_init(&e, &spec, argc, argv);	(all options, --help)
+ *	if (erk_open(&e))			(0: empty input)
  *		erk_columns(&e, outnames, nout);
  *	while (erk_next(&e)) {
  *		double h = erk_get(&e, &par[P_H]);
@@ -17,6 +17,10 @@
  *		erk_emit(&e);
  *	}
  *	return erk_close(&e);
+ *
+ * The options half is lib/erk_opt.c, the records half lib/erk.c; the
+ * state only they touch is in erk_impl.h.  The option-value helpers
+ * (keywords, lists, whole numbers) are below and in opt.h.
  */
 #ifndef ERKIT_ERK_H
 #define ERKIT_ERK_H
@@ -69,69 +73,60 @@ struct erk_spec {
 	int (*opt)(int c, const char *arg);
 };
 
-enum { CELL_EMPTY, CELL_NUM, CELL_STR, CELL_COUNT };
+#include "erk_impl.h"
 
-/* a record kept for windowed access, with the lines that came before it */
-struct erk_slot {
-	struct rec_reader r;	/* only its record buffers are used */
-	int kind;		/* REC_DATA or REC_ERROR */
-	char *pre;		/* comment and blank lines before it, each
-				   with its '\n' */
-	size_t prelen, precap;
-};
-
-struct erk_cell {
-	int kind;
-	double x;
-	const char *s;
-};
-
+/* One program run: the fields a program reads or sets, then the rest. */
 struct erk {
-	const struct erk_spec *spec;
-	struct rec_reader in;
-	struct rec_writer out;
-	int ifmt, ofmt;		/* REC_AUTO: follow the input */
-	char delim;
-	int keep_going, replace, prec;
+	int argi;		/* first operand after the options */
+	int readonly;		/* set before erk_open: echo nothing */
 	int nopass;		/* set before erk_open: write results only,
 				   not the input fields */
-	char **names;		/* --names, or the header */
+	long nrec;		/* data records read so far */
+	char **names;		/* the input's columns: --names, or the header */
 	size_t nnames;
-	int have_names;		/* --names given: input has no header */
-	char *maps;		/* --map, as given */
-	char *units;		/* --unit, as given */
-	const char **onames;	/* result columns */
-	size_t nout;
-	int *orepl;		/* input column a result replaces, or -1 */
-	int *irepl;		/* per input column: result replacing it, or -1 */
-	struct erk_cell *cells;
-	int readonly;		/* set before erk_open: echo nothing */
-	int opened;		/* header seen (and written) */
-	int held;		/* kind of a record read ahead, or 0 */
-	long nbad, nrec;
-	int failed;		/* the current record is bad */
-	int failcol;		/* ... and msg names a column */
-	int rowsout;		/* its rows went out by erk_record_row */
-	char msg[512];		/* why */
-	struct rec_reader *cr;	/* the current record */
-	struct erk_slot *ring;	/* the window: records cur-win..cur+win */
-	size_t nslot;
-	int win;
-	long cur, head;		/* current record, next to be read (counts
-				   of data records) */
-	int eof;
-	char *pend;		/* lines waiting for the next record */
-	size_t pendlen, pendcap;
-	int argi;		/* first operand after the options */
+	struct erk_impl impl;	/* the front end's own (erk_impl.h) */
 };
 
 void	erk_init(struct erk *, const struct erk_spec *, int, char **);
+/*
+ * erk_init for a table of quantities that depends on options (erfit
+ * --vars, the model of erpredict, erident hysteresis --control): early
+ * lists the codes of those options, 0 ending the list, and declare builds
+ * spec->par from their values (val[i] for early[i]: NULL when not given,
+ * "" for an option without a value; the first of each counts) and
+ * returns its npar (spec->npar is not read).  It is called before any
+ * option is acted on, and the options are resolved against the table it
+ * makes, abbreviations included; so it may be called more than once, and
+ * starts afresh each time.  opt() sees the early options too.
+ */
+void	erk_init_early(struct erk *, const struct erk_spec *, const int *early,
+	    size_t (*declare)(const char *const *val), int, char **);
 void	erk_usage(const char *, ...) __attribute__((noreturn,
 	    format(printf, 1, 2)));
 double	erk_parse_option_number(const char *opt, const char *arg);
 int	erk_whole(const char *s, size_t n, long lo, long hi, long *v);
 long	erk_parse_option_count(const char *opt, const char *arg, long lo,
 	    long hi);
+/*
+ * The option-value parsers, each a usage error "OPT: WHAT, not 'ARG'" on
+ * a bad value.  erk_option_whole: a whole number from lo to hi (WHAT,
+ * when NULL: "a whole number from LO to HI", as erk_parse_option_count
+ * says).  erk_keyword: the index of arg among names[0..n) (WHAT, when
+ * NULL: "a, b or c", or "only a").  erk_numbers: a comma list of numbers
+ * into v[0..max), its length ("OPT: at most MAX values"; flags as
+ * opt_item's).
+ */
+long	erk_option_whole(const char *opt, const char *arg, long lo, long hi,
+	    const char *what);
+int	erk_keyword(const char *opt, const char *arg, const char *const *names,
+	    size_t n, const char *what);
+size_t	erk_numbers(const char *opt, const char *arg, double *v, size_t max,
+	    int flags);
+/* A parameter added to a table by name (one per distinct name; its unit
+   from its canonical name): its index.  For the declare() of erk_spec. */
+int	erk_param_add(struct erk_param *par, size_t *npar, size_t max,
+	    const char *name, int flags, const char *help);
+
 int	erk_open(struct erk *);
 void	erk_columns(struct erk *, const char *const *outnames, size_t nout);
 void	erk_no_input(struct erk *);
@@ -157,17 +152,6 @@ void	erk_str(struct erk *, size_t, const char *);
 void	erk_emit(struct erk *);
 int	erk_close(struct erk *);
 void	erk_quote(char *, size_t, const char *, size_t);
-
-/*
- * Programs whose quantities depend on their options (erfit --vars, the
- * model of erpredict): the value of an option looked for before erk_init
- * parses them (shortopt may be NULL), and a parameter added to a table by
- * name (one per distinct name; its unit from its canonical name).
- */
-const char *erk_prescan(int argc, char **argv, const char *shortopt,
-	    const char *longopt);
-int	erk_param_add(struct erk_param *par, size_t *npar, size_t max,
-	    const char *name, int flags, const char *help);
 
 /*
  * Reading only (erfit, erident, erdamp --loops): set e.readonly before
