@@ -18,6 +18,7 @@
 #include "erk.h"
 #include "hysfile.h"
 #include "hysteresis.h"
+#include "opt.h"
 #include "structure.h"
 #include "util.h"
 
@@ -189,10 +190,10 @@ positive(const char *name, const char *arg)
 static int
 list(const char *name, const char *arg, double *v, int nonneg)
 {
-	char *s = xstrdup(arg), *p, *save = NULL;
+	char *s = xstrdup(arg), *rest = s, *p;
 	int n = 0;
 
-	for (p = strtok_r(s, ",", &save); p; p = strtok_r(NULL, ",", &save)) {
+	while ((p = opt_item(&rest, OPT_SKIP_EMPTY)) != NULL) {
 		if (n == ST_MAXN)
 			erk_usage("%s: at most %d values", name, ST_MAXN);
 		v[n] = num(name, p);
@@ -289,7 +290,7 @@ static void
 parse_damper(const char *arg)
 {
 	struct st_damper *d;
-	char *s, *p, *save = NULL, *eq;
+	char *s, *rest, *p, *eq;
 	int model = 0, k;
 	double x;
 
@@ -301,8 +302,8 @@ parse_damper(const char *arg)
 	d->vmax = NAN;
 	d->eta = NAN;
 	d->cx = d->cv = d->ce = -1;
-	s = xstrdup(arg);
-	for (p = strtok_r(s, ",", &save); p; p = strtok_r(NULL, ",", &save)) {
+	rest = s = xstrdup(arg);
+	while ((p = opt_item(&rest, OPT_SKIP_EMPTY)) != NULL) {
 		eq = strchr(p, '=');
 		if (strcmp(p, "viscous") == 0 || strcmp(p, "dyke1996") == 0 ||
 		    strcmp(p, "bouc-wen") == 0 || strcmp(p, "spencer") == 0 ||
@@ -443,23 +444,26 @@ parse_damper(const char *arg)
 static int
 opt(int c, const char *arg)
 {
+	static const char *const presets[] = { "dyke1996" };
+	static const char *const generators[] = { "kanai-tajimi" };
+	/* the lists OPT_MASS to OPT_ZETA; the last two may hold zeros */
+	static const char *const list_names[] = { "--mass", "--stiffness",
+	    "--damping", "--zeta" };
+	static double *const list_to[] = { masses, stiff, damps, zetas };
+	static int *const list_n[] = { &nmass, &nstiff, &ndamp, &nzeta };
+	int k;
+
 	switch (c) {
 	case OPT_PRESET:
-		if (strcmp(arg, "dyke1996") != 0)
-			erk_usage("--preset: only dyke1996, not '%s'", arg);
-		preset = 1;
+		preset = 1 + erk_keyword("--preset", arg, presets, LEN(presets),
+		    NULL);
 		return 0;
 	case OPT_MASS:
-		nmass = list("--mass", arg, masses, 0);
-		return 0;
 	case OPT_STIFF:
-		nstiff = list("--stiffness", arg, stiff, 0);
-		return 0;
 	case OPT_DAMPING:
-		ndamp = list("--damping", arg, damps, 1);
-		return 0;
 	case OPT_ZETA:
-		nzeta = list("--zeta", arg, zetas, 1);
+		k = c - OPT_MASS;
+		*list_n[k] = list(list_names[k], arg, list_to[k], k >= 2);
 		return 0;
 	case OPT_STRUCTURE:
 		struct_path = arg;
@@ -528,10 +532,8 @@ opt(int c, const char *arg)
 		csky = positive("--c-sky", arg);
 		return 0;
 	case OPT_GENERATE:
-		if (strcmp(arg, "kanai-tajimi") != 0)
-			erk_usage("--generate: only kanai-tajimi, not '%s'",
-			    arg);
-		generate = 1;
+		generate = 1 + erk_keyword("--generate", arg, generators,
+		    LEN(generators), NULL);
 		return 0;
 	case OPT_SEED:
 		seed = (uint64_t)erk_parse_option_count("--seed", arg, 0,

@@ -16,6 +16,7 @@
 
 #include "damper.h"
 #include "erk.h"
+#include "opt.h"
 #include "util.h"
 
 enum {
@@ -175,8 +176,11 @@ option_positive(const char *name, const char *arg)
 static int
 opt(int c, const char *arg)
 {
-	size_t i;
-	long w;
+	/* the motion's numbers > 0, OPT_RATE to OPT_FMAX */
+	static const char *const gen_names[] = { "--rate", "--duration",
+	    "--period", "--amp", "--fmax" };
+	static double *const gen_to[] = { &motion.rate, &motion.duration,
+	    &motion.period, &motion.amp, &motion.fmax };
 
 	switch (c) {
 	case OPT_LOOPS:
@@ -188,9 +192,7 @@ opt(int c, const char *arg)
 		par[P_F].colname = arg;
 		return 0;
 	case OPT_BY:
-		if (*arg == '\0')
-			erk_usage("--by: a column name");
-		bycol = arg;
+		bycol = erk_option_column("--by", arg);
 		return 0;
 	case OPT_HYST:
 		hyst = erk_parse_option_number("--hysteresis", arg);
@@ -198,42 +200,23 @@ opt(int c, const char *arg)
 			erk_usage("--hysteresis: must be >= 0: '%s'", arg);
 		return 0;
 	case OPT_WINDOW:
-		if (erk_whole(arg, strlen(arg), 1, 64, &w) != 0)
-			erk_usage("--window: a number of records from 1 to "
-			    "64, not '%s'", arg);
-		window = (int)w;
+		window = (int)erk_option_whole("--window", arg, 1, 64,
+		    "a number of records from 1 to 64");
 		return 0;
 	case OPT_GENERATE:
-		for (i = 0; i < sizeof(kinds) / sizeof(kinds[0]); i++)
-			if (strcmp(arg, kinds[i]) == 0)
-				break;
-		if (i == sizeof(kinds) / sizeof(kinds[0]))
-			erk_usage("--generate: one of sine, triangle, random, "
-			    "not '%s'", arg);
+		motion.kind = (enum damper_motion_kind)erk_keyword("--generate",
+		    arg, kinds, LEN(kinds), "one of sine, triangle, random");
 		if (mode == MODE_LOOPS)
 			erk_usage("--loops and --generate exclude each other");
 		mode = MODE_GENERATE;
-		motion.kind = (enum damper_motion_kind)i;
 		return 0;
 	case OPT_RATE:
-		gen_opt = "--rate";
-		motion.rate = option_positive("--rate", arg);
-		return 0;
 	case OPT_DURATION:
-		gen_opt = "--duration";
-		motion.duration = option_positive("--duration", arg);
-		return 0;
 	case OPT_PERIOD:
-		gen_opt = "--period";
-		motion.period = option_positive("--period", arg);
-		return 0;
 	case OPT_AMP:
-		gen_opt = "--amp";
-		motion.amp = option_positive("--amp", arg);
-		return 0;
 	case OPT_FMAX:
-		gen_opt = "--fmax";
-		motion.fmax = option_positive("--fmax", arg);
+		gen_opt = gen_names[c - OPT_RATE];
+		*gen_to[c - OPT_RATE] = option_positive(gen_opt, arg);
 		return 0;
 	case OPT_FIELD:
 		gen_opt = "--field";
@@ -244,10 +227,8 @@ opt(int c, const char *arg)
 		return 0;
 	case OPT_SEED:
 		gen_opt = "--seed";
-		if (erk_whole(arg, strlen(arg), 0, LONG_MAX, &w) != 0)
-			erk_usage("--seed: a whole number from 0 to %ld, not "
-			    "'%s'", LONG_MAX, arg);
-		motion.seed = (uint64_t)w;
+		motion.seed = (uint64_t)erk_parse_option_count("--seed", arg, 0,
+		    LONG_MAX);
 		return 0;
 	}
 	return -1;

@@ -19,6 +19,7 @@
 #include "erk.h"
 #include "lagvar.h"
 #include "num.h"
+#include "opt.h"
 #include "progress.h"
 #include "util.h"
 
@@ -147,6 +148,10 @@ static const struct erk_spec spec = {
 	options_help, par, 0, longopts, "o:", opt
 };
 
+static const char *const methods[] = {
+	[CHEB_LSQ] = "lsq", [CHEB_SHEPARD] = "shepard"
+};
+
 static int
 opt(int c, const char *arg)
 {
@@ -156,12 +161,8 @@ opt(int c, const char *arg)
 	case OPT_INVERSE:
 		return 0;	/* read by declare() */
 	case OPT_METHOD:
-		if (strcmp(arg, "lsq") == 0)
-			method = CHEB_LSQ;
-		else if (strcmp(arg, "shepard") == 0)
-			method = CHEB_SHEPARD;
-		else
-			erk_usage("--method: lsq or shepard, not '%s'", arg);
+		method = erk_keyword("--method", arg, methods, LEN(methods),
+		    NULL);
 		return 0;
 	case OPT_DEGREE:
 		parse_degrees(arg);
@@ -216,25 +217,15 @@ opt(int c, const char *arg)
 	return -1;
 }
 
-/* a comma-separated list */
+/* a comma-separated list; a comma inside lag(u,100) separates nothing */
 static char **
 split(const char *s, int *n)
 {
-	char **v = NULL, *c;
-	const char *p = s;
-	size_t len;
+	size_t k;
+	char **v = opt_split(s, OPT_PARENS, &k);
 
-	for (*n = 0;; p = c + 1) {
-		/* a comma inside parentheses, lag(u,100), is not a separator */
-		len = lagvar_item(p);
-		c = p[len] == ',' ? (char *)p + len : NULL;
-		v = xrealloc(v, (size_t)(*n + 1) * sizeof(*v));
-		v[*n] = xmalloc(len + 1);
-		memcpy(v[*n], p, len);
-		v[(*n)++][len] = '\0';
-		if (!c)
-			return v;
-	}
+	*n = (int)k;
+	return v;
 }
 
 static void

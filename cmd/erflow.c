@@ -18,6 +18,7 @@
 #include "damper.h"
 #include "erk.h"
 #include "hb.h"
+#include "opt.h"
 #include "slit.h"
 #include "util.h"
 
@@ -129,8 +130,6 @@ static const char options_help[] =
 "                        each\n";
 
 static int	opt(int, const char *);
-static int	pick_name(const char *, const char *const *, size_t,
-		    const char *);
 static void	use_params(void);
 static void	check_params(struct erk *);
 static double	get_tau_y(struct erk *);
@@ -175,45 +174,27 @@ static const struct erk_spec spec = {
 static int
 opt(int c, const char *arg)
 {
-	size_t i;
-
 	switch (c) {
 	case OPT_SOLVE:
-		for (i = 0; i < sizeof(unknowns) / sizeof(unknowns[0]); i++)
-			if (strcmp(arg, unknowns[i]) == 0)
-				break;
-		if (i == sizeof(unknowns) / sizeof(unknowns[0]))
-			erk_usage("--solve: one of dpdx, tau_y, Q, eta, K, not "
-			    "'%s'", arg);
-		solve = (int)i;
+		solve = erk_keyword("--solve", arg, unknowns, LEN(unknowns),
+		    "one of dpdx, tau_y, Q, eta, K");
 		return 0;
 	case OPT_GEOMETRY:
-		geometry = pick_name("--geometry", geometries, 2, arg);
+		geometry = erk_keyword("--geometry", arg, geometries,
+		    LEN(geometries), NULL);
 		return 0;
 	case OPT_FLUID:
-		fluid = pick_name("--fluid", fluids, 2, arg);
+		fluid = erk_keyword("--fluid", arg, fluids, LEN(fluids), NULL);
 		return 0;
 	case OPT_DIMLESS:
 		dimensionless = 1;
 		return 0;
 	case OPT_PROFILE:
-		if (erk_whole(arg, strlen(arg), 1, 10000000, &profile) != 0)
-			erk_usage("--profile: a number of intervals from 1 "
-			    "to 1e7, not '%s'", arg);
+		profile = erk_option_whole("--profile", arg, 1, 10000000,
+		    "a number of intervals from 1 to 1e7");
 		return 0;
 	}
 	return -1;
-}
-
-static int
-pick_name(const char *o, const char *const *names, size_t n, const char *arg)
-{
-	size_t i;
-
-	for (i = 0; i < n; i++)
-		if (strcmp(arg, names[i]) == 0)
-			return (int)i;
-	erk_usage("%s: %s or %s, not '%s'", o, names[0], names[1], arg);
 }
 
 /* Which quantities this run reads, and which it must have. */

@@ -19,6 +19,7 @@
 #include "hysfit.h"
 #include "ident.h"
 #include "ident_hb.h"
+#include "opt.h"
 #include "util.h"
 
 static int	opt_duct(int, const char *);
@@ -254,6 +255,12 @@ static const struct erk_spec vspec = {
 	vpar, NV, vopts, NULL, opt_device
 };
 
+static const char *const duct_methods[] = {
+	[DUCT_EXACT] = "exact", [DUCT_GAVIN] = "gavin", [DUCT_DRIFT] = "drift"
+};
+static const char *const yields[] = { "fit", "mean" };
+static const char *const rheo_fluids[] = { "bingham", "herschel-bulkley" };
+
 static int
 opt_duct(int c, const char *arg)
 {
@@ -265,15 +272,8 @@ opt_duct(int c, const char *arg)
 		step = erk_parse_option_count("--step", arg, 1, 100000000);
 		return 0;
 	case OPT_METHOD:
-		if (strcmp(arg, "exact") == 0)
-			method = DUCT_EXACT;
-		else if (strcmp(arg, "gavin") == 0)
-			method = DUCT_GAVIN;
-		else if (strcmp(arg, "drift") == 0)
-			method = DUCT_DRIFT;
-		else
-			erk_usage("--method: exact, drift or gavin, not '%s'",
-			    arg);
+		method = erk_keyword("--method", arg, duct_methods,
+		    LEN(duct_methods), "exact, drift or gavin");
 		return 0;
 	}
 	return -1;
@@ -294,29 +294,18 @@ opt_rheo(int c, const char *arg)
 		return 0;
 	}
 	case OPT_YIELD:
-		if (strcmp(arg, "fit") == 0)
-			yield_mean = 0;
-		else if (strcmp(arg, "mean") == 0)
-			yield_mean = 1;
-		else
-			erk_usage("--yield: fit or mean, not '%s'", arg);
+		yield_mean = erk_keyword("--yield", arg, yields, LEN(yields),
+		    NULL);
 		return 0;
 	case OPT_POWER:
 		power_law = 1;
 		return 0;
 	case OPT_BY:
-		if (*arg == '\0')
-			erk_usage("--by: a column name");
-		bycol = arg;
+		bycol = erk_option_column("--by", arg);
 		return 0;
 	case OPT_FLUID:
-		if (strcmp(arg, "herschel-bulkley") == 0)
-			rheo_hb = 1;
-		else if (strcmp(arg, "bingham") == 0)
-			rheo_hb = 0;
-		else
-			erk_usage("--fluid: bingham or herschel-bulkley, not "
-			    "'%s'", arg);
+		rheo_hb = erk_keyword("--fluid", arg, rheo_fluids,
+		    LEN(rheo_fluids), NULL);
 		return 0;
 	}
 	return -1;
@@ -858,12 +847,8 @@ opt_hys(int c, const char *arg)
 {
 	switch (c) {
 	case OPT_MODEL:
-		if (strcmp(arg, "bouc-wen") == 0)
-			hkind = HYS_BOUC_WEN;
-		else if (strcmp(arg, "spencer") == 0)
-			hkind = HYS_SPENCER;
-		else
-			erk_usage("--model: bouc-wen or spencer, not '%s'", arg);
+		hkind = erk_keyword("--model", arg, hys_kind_names,
+		    LEN(hys_kind_names), NULL);
 		return 0;
 	case OPT_CONTROL:
 		return 0;	/* read by hys_declare() */
@@ -928,16 +913,14 @@ hys_items(struct hys_fit *F, const char *list, int what)
 {
 	const char *opt = what == 'f' ? "--fix" : what == 's' ? "--start" :
 	    "--bound";
-	char *s = xstrdup(list), *item, *save = NULL, *eq, *colon;
+	char *s = xstrdup(list), *rest = s, *item, *eq, *colon;
 	double a, b = 0;
 	int j, k;
 
-	for (item = strtok_r(s, ",", &save); item; item = strtok_r(NULL, ",",
-	    &save)) {
-		if ((eq = strchr(item, '=')) == NULL)
+	while ((item = opt_item(&rest, OPT_SKIP_EMPTY)) != NULL) {
+		if ((eq = opt_value(item)) == NULL)
 			erk_usage("%s: NAME=%s, not '%s'", opt, what == 'b' ?
 			    "LO:HI" : "VALUE", item);
-		*eq++ = '\0';
 		if (hys_coef_lookup(item, &j, &k) != 0)
 			erk_usage("%s: no coefficient '%s' (alpha, alpha_1, "
 			    "alpha_2, c0, c1, k0, k1, f0, gamma, beta, A, n, "
@@ -987,14 +970,13 @@ hys_items(struct hys_fit *F, const char *list, int what)
 static void
 hys_vary(struct hys_fit *F, const char *list, int order)
 {
-	char *s = xstrdup(list), *item, *save = NULL;
+	char *s = xstrdup(list), *rest = s, *item;
 	int j, k;
 
 	for (j = 0; j < HYS_NP; j++)
 		for (k = 1; k < 3; k++)
 			F->free[j][k] = 0;
-	for (item = strtok_r(s, ",", &save); item; item = strtok_r(NULL, ",",
-	    &save)) {
+	while ((item = opt_item(&rest, OPT_SKIP_EMPTY)) != NULL) {
 		if (hys_coef_lookup(item, &j, &k) != 0 || j < 0 || k != 0)
 			erk_usage("--vary: no parameter '%s' (alpha, c0, c1, k0, "
 			    "k1, f0, beta, A, n)", item);

@@ -19,6 +19,7 @@
 #include "hysteresis.h"
 #include "lagvar.h"
 #include "num.h"
+#include "opt.h"
 #include "roots.h"
 #include "util.h"
 
@@ -185,9 +186,8 @@ opt(int c, const char *arg)
 		at_list = xstrdup(arg);
 		return 0;
 	case OPT_WINDOW:
-		if (erk_whole(arg, strlen(arg), 1, 64, &n) != 0)
-			erk_usage("--window: 1 to 64 records, not '%s'", arg);
-		window = (int)n;
+		window = (int)erk_option_whole("--window", arg, 1, 64,
+		    "1 to 64 records");
 		return 0;
 	}
 	return -1;
@@ -582,8 +582,7 @@ static void
 grid(struct erk *e)
 {
 	const char *names[CHEB_MAXVAR + 1];
-	char tname[CHEB_NAMESZ + 8], *item, *eq, *next;
-	size_t len;
+	char tname[CHEB_NAMESZ + 8], *rest = at_list, *item, *eq;
 	double vars[CHEB_MAXVAR];
 	int i, j, d, cl;
 
@@ -591,23 +590,17 @@ grid(struct erk *e)
 		erk_usage("--grid needs a model of two or more variables");
 	for (d = 0; d < model.nvar; d++)
 		vars[d] = 0.5 * (model.lo[d] + model.hi[d]);
-	for (item = at_list; item != NULL; item = next) {
-		/* NAME=X items, lag(u,100)=X one of them */
-		len = lagvar_item(item);
-		next = item[len] == ',' ? item + len + 1 : NULL;
-		item[len] = '\0';
-		if (len == 0)
-			continue;
-		if ((eq = strchr(item, '=')) == NULL)
+	/* NAME=X items, lag(u,100)=X one of them */
+	while ((item = opt_item(&rest, OPT_PARENS | OPT_SKIP_EMPTY)) != NULL) {
+		if ((eq = opt_value(item)) == NULL)
 			erk_usage("--at: NAME=X, not '%s'", item);
-		*eq = '\0';
 		for (d = 2; d < model.nvar; d++)
 			if (strcmp(model.name[d], item) == 0)
 				break;
 		if (d == model.nvar)
 			erk_usage("--at: '%s' is not a further variable of the "
 			    "model", item);
-		vars[d] = erk_parse_option_number("--at", eq + 1);
+		vars[d] = erk_parse_option_number("--at", eq);
 	}
 	erk_no_input(e);
 	snprintf(tname, sizeof(tname), "%s_hat", model.target);

@@ -14,6 +14,7 @@
 
 #include "erk.h"
 #include "num.h"
+#include "opt.h"
 #include "transient.h"
 #include "util.h"
 
@@ -109,7 +110,6 @@ static const char options_help[] =
 "  --grid N              intervals across the half gap (default 400)\n";
 
 static int	opt(int, const char *);
-static size_t	opt_list(const char *, const char *, double *, size_t);
 static void	use_params(void);
 static double	get_tau_y(struct erk *);
 static int	get_U0(struct erk *, double, double, double *);
@@ -135,29 +135,9 @@ static const struct erk_spec spec = {
 	options_help, par, NPAR, longopts, NULL, opt
 };
 
-/* a comma-separated list of numbers */
-static size_t
-opt_list(const char *name, const char *arg, double *v, size_t max)
-{
-	const char *p = arg, *c;
-	char buf[128];
-	size_t n = 0, len;
-
-	for (;;) {
-		c = strchr(p, ',');
-		len = c ? (size_t)(c - p) : strlen(p);
-		if (n == max)
-			erk_usage("%s: at most %zu values", name, max);
-		if (len >= sizeof(buf))
-			erk_usage("%s: value too long", name);
-		memcpy(buf, p, len);
-		buf[len] = '\0';
-		v[n++] = erk_parse_option_number(name, buf);
-		if (!c)
-			return n;
-		p = c + 1;
-	}
-}
+static const char *const laws[] = {
+	[TR_BIVISCOUS] = "biviscous", [TR_PAPANASTASIOU] = "papanastasiou"
+};
 
 static int
 opt(int c, const char *arg)
@@ -177,7 +157,7 @@ opt(int c, const char *arg)
 		same_flow = 1;
 		return 0;
 	case OPT_FRACTIONS:
-		nfrac = opt_list("--fractions", arg, fractions, MAXFRAC);
+		nfrac = erk_numbers("--fractions", arg, fractions, MAXFRAC, 0);
 		for (i = 0; i < nfrac; i++)
 			if (!(fractions[i] > 0 && fractions[i] < 1))
 				erk_usage("--fractions: each must be between 0 "
@@ -189,7 +169,7 @@ opt(int c, const char *arg)
 			erk_usage("--accuracy: from 1e-15 to 0.1, not '%s'", arg);
 		return 0;
 	case OPT_PROFILE:
-		nptimes = opt_list("--profile", arg, ptimes, MAXTIMES);
+		nptimes = erk_numbers("--profile", arg, ptimes, MAXTIMES, 0);
 		for (i = 0; i < nptimes; i++)
 			if (!(ptimes[i] >= 0) || !isfinite(ptimes[i]))
 				erk_usage("--profile: times must be >= 0, not "
@@ -217,13 +197,7 @@ opt(int c, const char *arg)
 		solve = 1;
 		return 0;
 	case OPT_LAW:
-		if (strcmp(arg, "biviscous") == 0)
-			law = TR_BIVISCOUS;
-		else if (strcmp(arg, "papanastasiou") == 0)
-			law = TR_PAPANASTASIOU;
-		else
-			erk_usage("--law: biviscous or papanastasiou, not '%s'",
-			    arg);
+		law = erk_keyword("--law", arg, laws, LEN(laws), NULL);
 		return 0;
 	case OPT_REG:
 		reg = erk_parse_option_number("--reg", arg);

@@ -122,6 +122,8 @@ int	erk_keyword(const char *opt, const char *arg, const char *const *names,
 	    size_t n, const char *what);
 size_t	erk_numbers(const char *opt, const char *arg, double *v, size_t max,
 	    int flags);
+/* A column's name (not empty: "OPT: a column name"). */
+const char *erk_option_column(const char *opt, const char *arg);
 /* A parameter added to a table by name (one per distinct name; its unit
    from its canonical name): its index.  For the declare() of erk_spec. */
 int	erk_param_add(struct erk_param *par, size_t *npar, size_t max,

@@ -74,7 +74,6 @@ static void	help(const struct erk_spec *);
 static void	apply_lists(struct erk *);
 static struct erk_param *find_param(const struct erk_spec *, const char *,
 		    size_t);
-static char	**split_names(const char *, size_t *);
 static void	bad_option(const struct option *, const char *)
 		    __attribute__((noreturn));
 static const char *option_near(const struct option *, const char *, size_t);
@@ -195,6 +194,14 @@ erk_keyword(const char *opt, const char *arg, const char *const *names,
 	    n), arg);
 }
 
+const char *
+erk_option_column(const char *opt, const char *arg)
+{
+	if (*arg == '\0')
+		erk_usage("%s: a column name", opt);
+	return arg;
+}
+
 size_t
 erk_numbers(const char *opt, const char *arg, double *v, size_t max,
     int flags)
@@ -254,8 +261,11 @@ build_table(const struct erk_spec *spec)
 
 /*
  * A first guess at the early options' values before there is a table of
- * quantities: each written in full (--name VALUE, --name=VALUE, -c VALUE,
- * -cVALUE), the first of each, up to "--".
+ * quantities: each as written in full (--name VALUE, --name=VALUE, -c
+ * VALUE, -cVALUE; the first, up to "--"), else as getopt_long reads it
+ * against the table without the quantities still to come.  (So a
+ * quantity given as --f, where there will be one, is taken for --forward
+ * when --forward is not written in full.)
  */
 static void
 early_guess(const struct erk_spec *spec, const int *early, int argc,
@@ -340,7 +350,7 @@ static struct option *
 declare(struct erk *e, const int *early,
     size_t (*decl)(const char *const *), int argc, char **argv)
 {
-	const char *val[MAXEARLY];
+	const char *val[MAXEARLY], *got[MAXEARLY] = { NULL };
 	struct option *lo;
 	int round;
 
@@ -348,6 +358,10 @@ declare(struct erk *e, const int *early,
 		if (round + 1 == MAXEARLY)
 			die("too many early options (internal limit)");
 	early_guess(&e->impl.spec, early, argc, argv, val);
+	early_read(early, build_table(&e->impl.spec), argc, argv, got);
+	for (round = 0; early[round]; round++)
+		if (val[round] == NULL)
+			val[round] = got[round];
 	for (round = 0;; round++) {
 		e->impl.spec.npar = decl(val);
 		lo = build_table(&e->impl.spec);
@@ -393,10 +407,8 @@ erk_init_early(struct erk *e, const struct erk_spec *spec, const int *early,
 			printf("%s (erkit) %s\n", sp->name, ERKIT_VERSION);
 			exit(close_stdout());
 		case OPT_CSV:
-			e->impl.ifmt = REC_CSV;
-			break;
 		case OPT_TSV:
-			e->impl.ifmt = REC_TSV;
+			e->impl.ifmt = c == OPT_CSV ? REC_CSV : REC_TSV;
 			break;
 		case 'd':
 			if (strcmp(optarg, "\\t") == 0 ||
@@ -411,13 +423,11 @@ erk_init_early(struct erk *e, const struct erk_spec *spec, const int *early,
 			e->impl.delim = *optarg;
 			break;
 		case OPT_OCSV:
-			e->impl.ofmt = REC_CSV;
-			break;
 		case OPT_OTSV:
-			e->impl.ofmt = REC_TSV;
+			e->impl.ofmt = c == OPT_OCSV ? REC_CSV : REC_TSV;
 			break;
 		case OPT_NAMES:
-			e->names = split_names(optarg, &e->nnames);
+			e->names = opt_split(optarg, 0, &e->nnames);
 			e->impl.have_names = 1;
 			break;
 		case OPT_MAP:
@@ -473,7 +483,7 @@ erk_init_early(struct erk *e, const struct erk_spec *spec, const int *early,
 static void
 apply_lists(struct erk *e)
 {
-	char *list, *item, *eq, *save = NULL, buf[512];
+	char *list, *item, *eq, buf[512];
 	struct erk_param *p;
 	double scale;
 	int k, r;
@@ -483,8 +493,7 @@ apply_lists(struct erk *e)
 		list = k == 0 ? e->impl.maps : e->impl.units;
 		if (list == NULL)
 			continue;
-		for (item = strtok_r(list, ",", &save); item;
-		    item = strtok_r(NULL, ",", &save)) {
+		while ((item = opt_item(&list, OPT_SKIP_EMPTY)) != NULL) {
 			eq = strchr(item, '=');
 			if (eq == NULL || eq == item || eq[1] == '\0')
 				erk_usage("%s: expected NAME=%s, got '%s'",
@@ -616,29 +625,6 @@ find_param(const struct erk_spec *spec, const char *name, size_t n)
 		    memcmp(spec->par[i].name, name, n) == 0)
 			return &spec->par[i];
 	return NULL;
-}
-
-static char **
-split_names(const char *s, size_t *n)
-{
-	char **v = NULL;
-	const char *p = s, *c;
-	size_t k = 0;
-
-	for (;;) {
-		c = strchr(p, ',');
-		v = xrealloc(v, (k + 1) * sizeof(*v));
-		v[k] = xmalloc(c ? (size_t)(c - p) + 1 : strlen(p) + 1);
-		memcpy(v[k], p, c ? (size_t)(c - p) : strlen(p) + 1);
-		if (c)
-			v[k][c - p] = '\0';
-		k++;
-		if (!c)
-			break;
-		p = c + 1;
-	}
-	*n = k;
-	return v;
 }
 
 static void

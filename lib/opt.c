@@ -2,9 +2,11 @@
  * Option values: names, comma lists, NAME=VALUE (see opt.h).
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "opt.h"
+#include "util.h"
 
 int
 opt_index(const char *s, const char *const *names, size_t n)
@@ -40,6 +42,19 @@ opt_item(char **list, int flags)
 			*list = NULL;
 	} while ((flags & OPT_SKIP_EMPTY) && *s == '\0');
 	return s;
+}
+
+char **
+opt_split(const char *s, int flags, size_t *n)
+{
+	char *list = xstrdup(s), *p = list, *item, **v = NULL;
+
+	for (*n = 0; (item = opt_item(&p, flags)) != NULL; (*n)++) {
+		v = xrealloc(v, (*n + 1) * sizeof(*v));
+		v[*n] = xstrdup(item);
+	}
+	free(list);
+	return v;
 }
 
 char *

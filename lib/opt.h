@@ -29,6 +29,9 @@ int	opt_index(const char *s, const char *const *names, size_t n);
  */
 char	*opt_item(char **list, int flags);
 
+/* the items of a comma list, each a copy, as opt_item reads them */
+char	**opt_split(const char *s, int flags, size_t *n);
+
 /*
  * NAME=VALUE: the VALUE of item, its '=' cut to a NUL so that item is
  * the NAME; NULL (and item untouched) when there is no '='.
