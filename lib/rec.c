@@ -34,13 +34,9 @@ void (*rec_write_failed)(int);
 void
 rec_reader_init(struct rec_reader *r, int fd, int fmt, char delim)
 {
-	memset(r, 0, sizeof(*r));
-	r->fd = fd;
-	r->fmt = fmt;
-	r->delim = delim ? delim : ',';
-	r->icap = IBUFSZ;
+	*r = (struct rec_reader){ .fd = fd, .fmt = fmt, .delim = delim ?
+	    delim : ',', .icap = IBUFSZ, .nextline = 1 };
 	r->ib = xmalloc(r->icap);
-	r->nextline = 1;
 }
 
 void
@@ -341,11 +337,8 @@ rec_swap(struct rec_reader *a, struct rec_reader *b)
 void
 rec_writer_init(struct rec_writer *w, int fd, int fmt, char delim)
 {
-	memset(w, 0, sizeof(*w));
-	w->fd = fd;
-	w->fmt = fmt;
-	w->delim = delim ? delim : ',';
-	w->cap = OBUFSZ;
+	*w = (struct rec_writer){ .fd = fd, .fmt = fmt, .delim = delim ?
+	    delim : ',', .cap = OBUFSZ };
 	w->b = xmalloc(w->cap);
 }
 

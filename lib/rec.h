@@ -2,6 +2,41 @@
  * Streaming CSV (RFC 4180) and TSV records: a reader that keeps every
  * record's raw bytes (for byte-for-byte pass-through) beside its decoded
  * fields, and a buffered writer.  Memory is bounded by the longest record.
+ * Programs do not call this directly: erk.h reads and writes through it.
+ *
+ *	rec_reader_init(&r, 0, REC_AUTO, 0);
+ *	while ((k = rec_read(&r)) != REC_EOF)
+ *		if (k == REC_DATA)
+ *			... r.f[i].v, r.f[i].vlen for i < r.nf ...
+ *	rec_reader_free(&r);
+ *
+ * The reader.  rec_read reads one record from the descriptor (a CSV
+ * record may span lines inside quotes) and says what it is: REC_DATA,
+ * REC_COMMENT (a line starting with '#'), REC_BLANK, REC_ERROR (a
+ * malformed record: err says why; the next read goes on after it) or
+ * REC_EOF.  A UTF-8 BOM before the first record is dropped; REC_AUTO
+ * takes TSV when the first data record holds a tab, else CSV.  raw is the
+ * record as it came, without its line end (LF or CRLF); each field has
+ * its decoded value (v, vlen: quotes and escapes undone; not
+ * NUL-terminated) and the place of its raw bytes in raw (roff, rlen), so
+ * a writer in the same format copies it byte for byte.
+ *
+ * Ownership.  The reader owns raw, val, f and the values they point to;
+ * they stay valid until the next rec_read, rec_swap or rec_reader_free of
+ * that reader, and no longer.  rec_swap exchanges the current records of
+ * two readers (their buffers, not copies): the window of erk.c keeps
+ * records read ahead that way, in readers that only hold buffers.
+ *
+ * The writer buffers output for its descriptor: rec_put writes bytes as
+ * they are, rec_put_field one field quoted or escaped as the format
+ * needs (CSV quotes only when needed), rec_put_num a number (the shortest
+ * form that reads back the same double, or prec significant digits),
+ * rec_sep and rec_eol the delimiter and an LF.  rec_flush writes the
+ * buffer out (so does a full buffer); on a write error it calls
+ * rec_write_failed when that is set (erk.c's, which does not return),
+ * else returns -1.  The writer owns its buffer; what it is given is
+ * copied.  A field that starts with '#' is quoted, so that it does not
+ * read back as a comment.
  */
 #ifndef ERKIT_REC_H
 #define ERKIT_REC_H
