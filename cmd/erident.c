@@ -48,6 +48,56 @@ static const char modes_usage[] =
 "       erident hysteresis --control COL [options] < records\n"
 "       erident MODE --help";
 
+static void
+modes_help(void)
+{
+	printf("%s\n\nIdentify material and device parameters from records "
+	    "(Gavin 1994,\nappendix B.3 and chapter VI):\n"
+	    "  duct       tau_y and eta from windows of U, Q, dpdx records\n"
+	    "  rheometer  Bingham fits of flow curves per field; tau_y = "
+	    "alpha E^beta\n"
+	    "  device     Coulomb + viscous model f = fy sgn(v) + c v + "
+	    "f_offset per field\n"
+	    "  hysteresis Bouc-Wen or Spencer model with the control's lag\n"
+	    "\nEvery mode takes the common options of erkit(7): --csv, --tsv, "
+	    "-d,\n--ocsv, --otsv, --names, --map, --unit, -p/--precision,\n"
+	    "-k/--keep-going, --replace, -h/--help, --version.\n"
+	    "'erident MODE --help' lists the options of a mode.  See "
+	    "erident(1) and\nerkit(7).\n", modes_usage);
+}
+
+int
+main(int argc, char **argv)
+{
+	progname = "erident";
+	if (argc >= 2 && strcmp(argv[1], "duct") == 0)
+		return run_duct(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "rheometer") == 0)
+		return run_rheometer(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "device") == 0)
+		return run_device(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "hysteresis") == 0)
+		return run_hysteresis(argc - 1, argv + 1);
+	if (argc >= 2 && (strcmp(argv[1], "-h") == 0 ||
+	    strcmp(argv[1], "--help") == 0)) {
+		modes_help();
+		if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout)) {
+			warnx("write error");
+			return 1;
+		}
+		return 0;
+	}
+	if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
+		printf("erident (erkit) %s\n", ERKIT_VERSION);
+		return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+	}
+	if (argc < 2)
+		erk_usage("a mode is needed: duct, rheometer, device or "
+		    "hysteresis");
+	erk_usage("unknown mode '%s': duct, rheometer, device or hysteresis",
+	    argv[1]);
+}
+
 /* ---- duct ---- */
 
 enum { D_U, D_Q, D_DPDX, D_H, D_B, D_T, ND };
@@ -118,7 +168,118 @@ static size_t wlen;
 static long wskip;	/* records to pass over before the next window */
 static int have_t;
 
-/* ---- rheometer ---- */
+static const char *const duct_methods[] = {
+	[DUCT_EXACT] = "exact", [DUCT_GAVIN] = "gavin", [DUCT_DRIFT] = "drift"
+};
+
+static int
+opt_duct(int c, const char *arg)
+{
+	switch (c) {
+	case OPT_WINDOW:
+		window = erk_parse_option_count("--window", arg, 1, 100000000);
+		return 0;
+	case OPT_STEP:
+		step = erk_parse_option_count("--step", arg, 1, 100000000);
+		return 0;
+	case OPT_METHOD:
+		method = erk_keyword("--method", arg, duct_methods,
+		    LEN(duct_methods), "exact, drift or gavin");
+		return 0;
+	}
+	return -1;
+}
+
+static int
+run_duct(int argc, char **argv)
+{
+	struct erk e;
+	struct duct_rec x;
+	long pending = 0;	/* records read since the last window */
+
+	erk_init(&e, &dspec, argc, argv);
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	if (step == 0)
+		step = window;
+	e.readonly = 1;
+	if (!erk_open(&e))
+		return erk_close(&e);
+	have_t = erk_have(&dpar[D_T]);
+	if (!have_t)
+		dnames[DO_TF] = dnames[DO_TL] = NULL;
+	erk_columns(&e, dnames, NDO);
+	wrec = xmalloc((size_t)window * sizeof(*wrec));
+	wnum = xmalloc((size_t)window * sizeof(*wnum));
+	wt = xmalloc((size_t)window * sizeof(*wt));
+	while (erk_next(&e)) {
+		x.U = erk_get(&e, &dpar[D_U]);
+		x.Q = erk_get(&e, &dpar[D_Q]);
+		x.dpdx = erk_get(&e, &dpar[D_DPDX]);
+		x.h = erk_get(&e, &dpar[D_H]);
+		x.b = erk_get(&e, &dpar[D_B]);
+		if (have_t)
+			wt[wlen] = erk_get(&e, &dpar[D_T]);
+		if (erk_failed(&e) || wskip > 0) {
+			if (!erk_failed(&e))
+				wskip--;
+			erk_emit(&e);	/* a bad one stops us, or is skipped */
+			continue;
+		}
+		wrec[wlen] = x;
+		wnum[wlen] = e.nrec;
+		wlen++;
+		pending++;
+		erk_emit(&e);
+		if (wlen == (size_t)window) {
+			duct_window(&e, wlen);
+			pending = 0;
+		}
+	}
+	/* the records no window has covered yet: a last, shorter one */
+	if (pending > 0 && wlen > 0)
+		duct_window(&e, wlen);
+	free(wrec);
+	free(wnum);
+	free(wt);
+	return erk_close(&e);
+}
+
+/* Fit the n records in the window, write its row, move on by --step. */
+static void
+duct_window(struct erk *e, size_t n)
+{
+	struct duct_fit f;
+	size_t k;
+
+	duct_fit(wrec, n, method, &f);
+	erk_count(e, DO_IF, wnum[0]);
+	erk_count(e, DO_IL, wnum[n - 1]);
+	if (have_t) {
+		erk_num(e, DO_TF, wt[0]);
+		erk_num(e, DO_TL, wt[n - 1]);
+	}
+	erk_num_or_empty(e, DO_TAU, f.tau_y);
+	erk_num_or_empty(e, DO_ETA, f.eta);
+	erk_num_or_empty(e, DO_SETAU, f.se_tau_y);
+	erk_num_or_empty(e, DO_SEETA, f.se_eta);
+	erk_num_or_empty(e, DO_RMS, f.rms);
+	erk_count(e, DO_N, (long)f.nused);
+	erk_str(e, DO_STATUS, duct_status_name(f.status));
+	erk_row(e);
+	if ((size_t)step >= n) {
+		wskip = step - (long)n;
+		wlen = 0;
+		return;
+	}
+	k = (size_t)step;
+	memmove(wrec, wrec + k, (n - k) * sizeof(*wrec));
+	memmove(wnum, wnum + k, (n - k) * sizeof(*wnum));
+	memmove(wt, wt + k, (n - k) * sizeof(*wt));
+	wlen = n - k;
+}
+
+/* ---- rheometer: tables and options (its code after the groups) ---- */
 
 enum { R_E, R_RATE, R_STRESS, R_GROUP, NR };
 static struct erk_param rpar[NR] = {
@@ -217,67 +378,8 @@ static size_t ngroups;
 static struct field *fields;
 static size_t nfields;
 
-/* ---- device ---- */
-
-enum { V_V, V_F, V_E, NV };
-static struct erk_param vpar[NV] = {
-	PARAM("v", DIM_VELOCITY, PAR_USED | PAR_REQUIRED, 0, "velocity"),
-	PARAM("f", DIM_FORCE, PAR_USED | PAR_REQUIRED, 0, "force"),
-	PARAM("E", DIM_FIELD, PAR_USED, 0, "field or coil current "
-	    "(default 0: one fit)"),
-};
-
-enum { VO_E, VO_FY, VO_C, VO_OFF, VO_R2, VO_N, VO_STATUS, NVO };
-static const char *vnames[NVO] = {
-	"E", "fy", "c", "f_offset", "r2", "n", "status"
-};
-
-static double deadband;
-
-static const struct option vopts[] = {
-	{ "deadband", required_argument, NULL, OPT_DEADBAND },
-	{ NULL, 0, NULL, 0 }
-};
-
-static const struct erk_spec vspec = {
-	"erident",
-	"usage: erident device [--deadband V] [options] < records",
-	"Stanway's parametric damper model f = fy sgn(v) + c v + f_offset "
-	"(Coulomb\nfriction plus viscous damping) by least squares, one row "
-	"per value of E\n(field or coil current) in order of first "
-	"appearance.",
-	"  --deadband V          leave out the records with |v| <= V (m/s; "
-	"default 0,\n"
-	"                        which leaves out only v = 0): the "
-	"pre-yield part of\n"
-	"                        the loop, which the model does not "
-	"describe\n",
-	vpar, NV, vopts, NULL, opt_device
-};
-
-static const char *const duct_methods[] = {
-	[DUCT_EXACT] = "exact", [DUCT_GAVIN] = "gavin", [DUCT_DRIFT] = "drift"
-};
 static const char *const yields[] = { "fit", "mean" };
 static const char *const rheo_fluids[] = { "bingham", "herschel-bulkley" };
-
-static int
-opt_duct(int c, const char *arg)
-{
-	switch (c) {
-	case OPT_WINDOW:
-		window = erk_parse_option_count("--window", arg, 1, 100000000);
-		return 0;
-	case OPT_STEP:
-		step = erk_parse_option_count("--step", arg, 1, 100000000);
-		return 0;
-	case OPT_METHOD:
-		method = erk_keyword("--method", arg, duct_methods,
-		    LEN(duct_methods), "exact, drift or gavin");
-		return 0;
-	}
-	return -1;
-}
 
 static int
 opt_rheo(int c, const char *arg)
@@ -309,160 +411,6 @@ opt_rheo(int c, const char *arg)
 		return 0;
 	}
 	return -1;
-}
-
-static int
-opt_device(int c, const char *arg)
-{
-	if (c == OPT_DEADBAND) {
-		deadband = erk_parse_option_number("--deadband", arg);
-		if (!(deadband >= 0) || !isfinite(deadband))
-			erk_usage("--deadband: a speed >= 0 (m/s), not '%s'",
-			    arg);
-		return 0;
-	}
-	return -1;
-}
-
-static void
-modes_help(void)
-{
-	printf("%s\n\nIdentify material and device parameters from records "
-	    "(Gavin 1994,\nappendix B.3 and chapter VI):\n"
-	    "  duct       tau_y and eta from windows of U, Q, dpdx records\n"
-	    "  rheometer  Bingham fits of flow curves per field; tau_y = "
-	    "alpha E^beta\n"
-	    "  device     Coulomb + viscous model f = fy sgn(v) + c v + "
-	    "f_offset per field\n"
-	    "  hysteresis Bouc-Wen or Spencer model with the control's lag\n"
-	    "\nEvery mode takes the common options of erkit(7): --csv, --tsv, "
-	    "-d,\n--ocsv, --otsv, --names, --map, --unit, -p/--precision,\n"
-	    "-k/--keep-going, --replace, -h/--help, --version.\n"
-	    "'erident MODE --help' lists the options of a mode.  See "
-	    "erident(1) and\nerkit(7).\n", modes_usage);
-}
-
-int
-main(int argc, char **argv)
-{
-	progname = "erident";
-	if (argc >= 2 && strcmp(argv[1], "duct") == 0)
-		return run_duct(argc - 1, argv + 1);
-	if (argc >= 2 && strcmp(argv[1], "rheometer") == 0)
-		return run_rheometer(argc - 1, argv + 1);
-	if (argc >= 2 && strcmp(argv[1], "device") == 0)
-		return run_device(argc - 1, argv + 1);
-	if (argc >= 2 && strcmp(argv[1], "hysteresis") == 0)
-		return run_hysteresis(argc - 1, argv + 1);
-	if (argc >= 2 && (strcmp(argv[1], "-h") == 0 ||
-	    strcmp(argv[1], "--help") == 0)) {
-		modes_help();
-		if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout)) {
-			warnx("write error");
-			return 1;
-		}
-		return 0;
-	}
-	if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
-		printf("erident (erkit) %s\n", ERKIT_VERSION);
-		return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
-	}
-	if (argc < 2)
-		erk_usage("a mode is needed: duct, rheometer, device or "
-		    "hysteresis");
-	erk_usage("unknown mode '%s': duct, rheometer, device or hysteresis",
-	    argv[1]);
-}
-
-/* ---- duct ---- */
-
-static int
-run_duct(int argc, char **argv)
-{
-	struct erk e;
-	struct duct_rec x;
-	long pending = 0;	/* records read since the last window */
-
-	erk_init(&e, &dspec, argc, argv);
-	if (e.argi < argc)
-		erk_usage("unexpected argument '%s'", argv[e.argi]);
-	if (step == 0)
-		step = window;
-	e.readonly = 1;
-	if (!erk_open(&e))
-		return erk_close(&e);
-	have_t = erk_have(&dpar[D_T]);
-	if (!have_t)
-		dnames[DO_TF] = dnames[DO_TL] = NULL;
-	erk_columns(&e, dnames, NDO);
-	wrec = xmalloc((size_t)window * sizeof(*wrec));
-	wnum = xmalloc((size_t)window * sizeof(*wnum));
-	wt = xmalloc((size_t)window * sizeof(*wt));
-	while (erk_next(&e)) {
-		x.U = erk_get(&e, &dpar[D_U]);
-		x.Q = erk_get(&e, &dpar[D_Q]);
-		x.dpdx = erk_get(&e, &dpar[D_DPDX]);
-		x.h = erk_get(&e, &dpar[D_H]);
-		x.b = erk_get(&e, &dpar[D_B]);
-		if (have_t)
-			wt[wlen] = erk_get(&e, &dpar[D_T]);
-		if (erk_failed(&e) || wskip > 0) {
-			if (!erk_failed(&e))
-				wskip--;
-			erk_emit(&e);	/* a bad one stops us, or is skipped */
-			continue;
-		}
-		wrec[wlen] = x;
-		wnum[wlen] = e.nrec;
-		wlen++;
-		pending++;
-		erk_emit(&e);
-		if (wlen == (size_t)window) {
-			duct_window(&e, wlen);
-			pending = 0;
-		}
-	}
-	/* the records no window has covered yet: a last, shorter one */
-	if (pending > 0 && wlen > 0)
-		duct_window(&e, wlen);
-	free(wrec);
-	free(wnum);
-	free(wt);
-	return erk_close(&e);
-}
-
-/* Fit the n records in the window, write its row, move on by --step. */
-static void
-duct_window(struct erk *e, size_t n)
-{
-	struct duct_fit f;
-	size_t k;
-
-	duct_fit(wrec, n, method, &f);
-	erk_count(e, DO_IF, wnum[0]);
-	erk_count(e, DO_IL, wnum[n - 1]);
-	if (have_t) {
-		erk_num(e, DO_TF, wt[0]);
-		erk_num(e, DO_TL, wt[n - 1]);
-	}
-	erk_num_or_empty(e, DO_TAU, f.tau_y);
-	erk_num_or_empty(e, DO_ETA, f.eta);
-	erk_num_or_empty(e, DO_SETAU, f.se_tau_y);
-	erk_num_or_empty(e, DO_SEETA, f.se_eta);
-	erk_num_or_empty(e, DO_RMS, f.rms);
-	erk_count(e, DO_N, (long)f.nused);
-	erk_str(e, DO_STATUS, duct_status_name(f.status));
-	erk_row(e);
-	if ((size_t)step >= n) {
-		wskip = step - (long)n;
-		wlen = 0;
-		return;
-	}
-	k = (size_t)step;
-	memmove(wrec, wrec + k, (n - k) * sizeof(*wrec));
-	memmove(wnum, wnum + k, (n - k) * sizeof(*wnum));
-	memmove(wt, wt + k, (n - k) * sizeof(*wt));
-	wlen = n - k;
 }
 
 /* ---- groups and fields (rheometer, device) ---- */
@@ -692,6 +640,55 @@ run_rheometer(int argc, char **argv)
 }
 
 /* ---- device ---- */
+
+enum { V_V, V_F, V_E, NV };
+static struct erk_param vpar[NV] = {
+	PARAM("v", DIM_VELOCITY, PAR_USED | PAR_REQUIRED, 0, "velocity"),
+	PARAM("f", DIM_FORCE, PAR_USED | PAR_REQUIRED, 0, "force"),
+	PARAM("E", DIM_FIELD, PAR_USED, 0, "field or coil current "
+	    "(default 0: one fit)"),
+};
+
+enum { VO_E, VO_FY, VO_C, VO_OFF, VO_R2, VO_N, VO_STATUS, NVO };
+static const char *vnames[NVO] = {
+	"E", "fy", "c", "f_offset", "r2", "n", "status"
+};
+
+static double deadband;
+
+static const struct option vopts[] = {
+	{ "deadband", required_argument, NULL, OPT_DEADBAND },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct erk_spec vspec = {
+	"erident",
+	"usage: erident device [--deadband V] [options] < records",
+	"Stanway's parametric damper model f = fy sgn(v) + c v + f_offset "
+	"(Coulomb\nfriction plus viscous damping) by least squares, one row "
+	"per value of E\n(field or coil current) in order of first "
+	"appearance.",
+	"  --deadband V          leave out the records with |v| <= V (m/s; "
+	"default 0,\n"
+	"                        which leaves out only v = 0): the "
+	"pre-yield part of\n"
+	"                        the loop, which the model does not "
+	"describe\n",
+	vpar, NV, vopts, NULL, opt_device
+};
+
+static int
+opt_device(int c, const char *arg)
+{
+	if (c == OPT_DEADBAND) {
+		deadband = erk_parse_option_number("--deadband", arg);
+		if (!(deadband >= 0) || !isfinite(deadband))
+			erk_usage("--deadband: a speed >= 0 (m/s), not '%s'",
+			    arg);
+		return 0;
+	}
+	return -1;
+}
 
 static int
 run_device(int argc, char **argv)
