@@ -441,6 +441,32 @@ parse_damper(const char *arg)
 	ndampers++;
 }
 
+/* the options that set one number: > 0, or only finite */
+static const struct numopt {
+	int c;
+	const char *name;
+	double *to;
+	int positive;
+} numopts[] = {
+	{ OPT_TSCALE, "--time-scale", &tscale, 1 },
+	{ OPT_STEP, "--step", &hstep, 1 },
+	{ OPT_SAMPLE, "--sample", &tsample, 1 },
+	{ OPT_LQR_QA, "--lqr-qa", &lqr_qa, 0 },
+	{ OPT_LQR_QD, "--lqr-qd", &lqr_qd, 0 },
+	{ OPT_LQR_QV, "--lqr-qv", &lqr_qv, 0 },
+	{ OPT_LQR_R, "--lqr-r", &lqr_r, 1 },
+	{ OPT_LYAP_QX, "--lyap-qx", &lyap_qx, 1 },
+	{ OPT_LYAP_QV, "--lyap-qv", &lyap_qv, 1 },
+	{ OPT_MHF_GAIN, "--mhf-gain", &mhf_gain, 1 },
+	{ OPT_KF_GAMMA, "--kf-gamma", &kf_gamma, 1 },
+	{ OPT_CSKY, "--c-sky", &csky, 1 },
+	{ OPT_DURATION, "--duration", &gen_dur, 1 },
+	{ OPT_RATE, "--rate", &gen_rate, 1 },
+	{ OPT_KT_WG, "--kt-wg", &kt_wg, 1 },
+	{ OPT_KT_ZG, "--kt-zg", &kt_zg, 1 },
+	{ OPT_PGA, "--pga", &kt_pga, 1 },
+};
+
 static int
 opt(int c, const char *arg)
 {
@@ -451,8 +477,16 @@ opt(int c, const char *arg)
 	    "--damping", "--zeta" };
 	static double *const list_to[] = { masses, stiff, damps, zetas };
 	static int *const list_n[] = { &nmass, &nstiff, &ndamp, &nzeta };
+	size_t i;
 	int k;
 
+	for (i = 0; i < LEN(numopts); i++)
+		if (numopts[i].c == c) {
+			*numopts[i].to = numopts[i].positive ?
+			    positive(numopts[i].name, arg) :
+			    num(numopts[i].name, arg);
+			return 0;
+		}
 	switch (c) {
 	case OPT_PRESET:
 		preset = 1 + erk_keyword("--preset", arg, presets, LEN(presets),
@@ -482,15 +516,6 @@ opt(int c, const char *arg)
 	case OPT_SUMMARY:
 		summary = 1;
 		return 0;
-	case OPT_TSCALE:
-		tscale = positive("--time-scale", arg);
-		return 0;
-	case OPT_STEP:
-		hstep = positive("--step", arg);
-		return 0;
-	case OPT_SAMPLE:
-		tsample = positive("--sample", arg);
-		return 0;
 	case OPT_OBJECTIVE:
 		objective = arg;
 		return 0;
@@ -501,35 +526,8 @@ opt(int c, const char *arg)
 		lqr_acc = (int)erk_parse_option_count("--lqr-acc", arg, 0,
 		    ST_MAXN);
 		return 0;
-	case OPT_LQR_QA:
-		lqr_qa = num("--lqr-qa", arg);
-		return 0;
-	case OPT_LQR_QD:
-		lqr_qd = num("--lqr-qd", arg);
-		return 0;
-	case OPT_LQR_QV:
-		lqr_qv = num("--lqr-qv", arg);
-		return 0;
-	case OPT_LQR_R:
-		lqr_r = positive("--lqr-r", arg);
-		return 0;
-	case OPT_LYAP_QX:
-		lyap_qx = positive("--lyap-qx", arg);
-		return 0;
-	case OPT_LYAP_QV:
-		lyap_qv = positive("--lyap-qv", arg);
-		return 0;
-	case OPT_MHF_GAIN:
-		mhf_gain = positive("--mhf-gain", arg);
-		return 0;
 	case OPT_OBSERVER:
 		observer = 1;
-		return 0;
-	case OPT_KF_GAMMA:
-		kf_gamma = positive("--kf-gamma", arg);
-		return 0;
-	case OPT_CSKY:
-		csky = positive("--c-sky", arg);
 		return 0;
 	case OPT_GENERATE:
 		generate = 1 + erk_keyword("--generate", arg, generators,
@@ -538,21 +536,6 @@ opt(int c, const char *arg)
 	case OPT_SEED:
 		seed = (uint64_t)erk_parse_option_count("--seed", arg, 0,
 		    2147483647L);
-		return 0;
-	case OPT_DURATION:
-		gen_dur = positive("--duration", arg);
-		return 0;
-	case OPT_RATE:
-		gen_rate = positive("--rate", arg);
-		return 0;
-	case OPT_KT_WG:
-		kt_wg = positive("--kt-wg", arg);
-		return 0;
-	case OPT_KT_ZG:
-		kt_zg = positive("--kt-zg", arg);
-		return 0;
-	case OPT_PGA:
-		kt_pga = positive("--pga", arg);
 		return 0;
 	}
 	return -1;
