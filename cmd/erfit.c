@@ -9,6 +9,7 @@
  * in lib/cheb.c; this file reads options and records.
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -178,9 +179,8 @@ opt(int c, const char *arg)
 			erk_usage("--power: an even number, not %d", power);
 		return 0;
 	case OPT_RIDGE:
-		ridge = erk_parse_option_number("--ridge", arg);
-		if (!(ridge >= 0) || !isfinite(ridge))
-			erk_usage("--ridge: a number >= 0, not '%s'", arg);
+		ridge = erk_option_real("--ridge", arg, 0, DBL_MAX,
+		    "a number >= 0");
 		return 0;
 	case OPT_BOUNDS:
 		bounds_arg = arg;
@@ -337,10 +337,8 @@ parse_rates(const char *arg)
 	if (n > MAXRATE)
 		erk_usage("--lag-rates: at most %d rates", MAXRATE);
 	for (i = 0; i < n; i++) {
-		rates[i] = erk_parse_option_number("--lag-rates", v[i]);
-		if (!(rates[i] > 0) || !isfinite(rates[i]))
-			erk_usage("--lag-rates: rates > 0 (1/s), not '%s'",
-			    v[i]);
+		rates[i] = erk_option_real("--lag-rates", v[i], DBL_TRUE_MIN,
+		    DBL_MAX, "rates > 0 (1/s)");
 		free(v[i]);
 	}
 	free(v);

@@ -9,6 +9,7 @@
  * Reads records, writes rows of results (readonly mode of erk.h).
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -681,10 +682,8 @@ static int
 opt_device(int c, const char *arg)
 {
 	if (c == OPT_DEADBAND) {
-		deadband = erk_parse_option_number("--deadband", arg);
-		if (!(deadband >= 0) || !isfinite(deadband))
-			erk_usage("--deadband: a speed >= 0 (m/s), not '%s'",
-			    arg);
+		deadband = erk_option_real("--deadband", arg, 0, DBL_MAX,
+		    "a speed >= 0 (m/s)");
 		return 0;
 	}
 	return -1;
@@ -858,10 +857,8 @@ opt_hys(int c, const char *arg)
 		else if (strcmp(arg, "fit") == 0)
 			hlag = -1;
 		else {
-			hlag = erk_parse_option_number("--lag", arg);
-			if (!(hlag > 0) || isinf(hlag))
-				erk_usage("--lag: a rate > 0 (1/s), none or "
-				    "fit, not '%s'", arg);
+			hlag = erk_option_real("--lag", arg, DBL_TRUE_MIN,
+			    DBL_MAX, "a rate > 0 (1/s), none or fit");
 		}
 		return 0;
 	case OPT_FIX:
@@ -884,9 +881,8 @@ opt_hys(int c, const char *arg)
 		hthreads = (int)erk_parse_option_count("--threads", arg, 1, 16);
 		return 0;
 	case OPT_HMAX:
-		hhmax = erk_parse_option_number("--hmax", arg);
-		if (!(hhmax > 0) || isinf(hhmax))
-			erk_usage("--hmax: a time > 0 (s), not '%s'", arg);
+		hhmax = erk_option_real("--hmax", arg, DBL_TRUE_MIN, DBL_MAX,
+		    "a time > 0 (s)");
 		return 0;
 	case OPT_VARY:
 		hvary = arg;

@@ -164,9 +164,8 @@ opt(int c, const char *arg)
 				    "and 1 (exclusive), not %g", fractions[i]);
 		return 0;
 	case OPT_ACCURACY:
-		accuracy = erk_parse_option_number("--accuracy", arg);
-		if (!(accuracy >= 1e-15 && accuracy <= 0.1))
-			erk_usage("--accuracy: from 1e-15 to 0.1, not '%s'", arg);
+		accuracy = erk_option_real("--accuracy", arg, 1e-15, 0.1,
+		    "from 1e-15 to 0.1");
 		return 0;
 	case OPT_PROFILE:
 		nptimes = erk_numbers("--profile", arg, ptimes, MAXTIMES, 0);
@@ -200,14 +199,12 @@ opt(int c, const char *arg)
 		law = erk_keyword("--law", arg, laws, LEN(laws), NULL);
 		return 0;
 	case OPT_REG:
-		reg = erk_parse_option_number("--reg", arg);
-		if (!(reg >= 1e-12 && reg <= 0.1))
-			erk_usage("--reg: from 1e-12 to 0.1, not '%s'", arg);
+		reg = erk_option_real("--reg", arg, 1e-12, 0.1,
+		    "from 1e-12 to 0.1");
 		return 0;
 	case OPT_TOL:
-		tol = erk_parse_option_number("--tol", arg);
-		if (!(tol >= 1e-12 && tol <= 0.1))
-			erk_usage("--tol: from 1e-12 to 0.1, not '%s'", arg);
+		tol = erk_option_real("--tol", arg, 1e-12, 0.1,
+		    "from 1e-12 to 0.1");
 		return 0;
 	case OPT_GRID:
 		grid = erk_parse_option_count("--grid", arg, 4, 1000000);

@@ -118,6 +118,9 @@ long	erk_parse_option_count(const char *opt, const char *arg, long lo,
  */
 long	erk_option_whole(const char *opt, const char *arg, long lo, long hi,
 	    const char *what);
+/* a number from lo to hi (DBL_TRUE_MIN for "> 0", DBL_MAX for finite) */
+double	erk_option_real(const char *opt, const char *arg, double lo, double hi,
+	    const char *what);
 int	erk_keyword(const char *opt, const char *arg, const char *const *names,
 	    size_t n, const char *what);
 size_t	erk_numbers(const char *opt, const char *arg, double *v, size_t max,

@@ -177,6 +177,17 @@ erk_option_whole(const char *opt, const char *arg, long lo, long hi,
 	    arg);
 }
 
+double
+erk_option_real(const char *opt, const char *arg, double lo, double hi,
+    const char *what)
+{
+	double x = erk_parse_option_number(opt, arg);
+
+	if (!(x >= lo && x <= hi))
+		erk_usage("%s: %s, not '%s'", opt, what, arg);
+	return x;
+}
+
 int
 erk_keyword(const char *opt, const char *arg, const char *const *names,
     size_t n, const char *what)
