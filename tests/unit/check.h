@@ -77,6 +77,28 @@ check_rel(double got, double want, double tol, const char *what,
 	return 0;
 }
 
+/*
+ * check_urand: uniform on [0, 1), xorshift64, so the same numbers on
+ * every machine; a program that uses it calls check_seed(S) first (S not
+ * 0), each its own S.
+ */
+static unsigned long long check_rng = 0x9e3779b97f4a7c15ULL;
+
+static inline void
+check_seed(unsigned long long s)
+{
+	check_rng = s;
+}
+
+static inline double
+check_urand(void)
+{
+	check_rng ^= check_rng << 13;
+	check_rng ^= check_rng >> 7;
+	check_rng ^= check_rng << 17;
+	return (double)(check_rng >> 11) / 9007199254740992.0;
+}
+
 static inline int
 check_report(const char *prog)
 {

@@ -26,17 +26,6 @@
 #define PI	3.14159265358979323846
 #define PIL	3.14159265358979323846264338327950288L
 
-static unsigned long long rng = 0x2545f4914f6cdd1dULL;
-
-static double
-urand(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return (double)(rng >> 11) * (1.0 / 9007199254740992.0);
-}
-
 /* ---- quad ---------------------------------------------------------- */
 
 static void
@@ -93,13 +82,13 @@ test_hb_fixed(void)
 	int i, k, bad = 0;
 
 	for (i = 0; i < 20000; i++) {
-		s.n = 0.2 + 1.8 * urand();
-		s.K = 0.01 + 2 * urand();
-		s.tau_y = urand() < 0.1 ? 0 : 10000 * urand();
-		s.h = 0.0005 + 0.0025 * urand();
-		s.b = 0.03 + 0.27 * urand();
+		s.n = 0.2 + 1.8 * check_urand();
+		s.K = 0.01 + 2 * check_urand();
+		s.tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
+		s.h = 0.0005 + 0.0025 * check_urand();
+		s.b = 0.03 + 0.27 * check_urand();
 		s.U = 0;
-		Q = pow(10, -7 + 4 * urand());
+		Q = pow(10, -7 + 4 * check_urand());
 		if (hb_dpdx(&s, Q, &st) != SLIT_OK) {
 			bad++;
 			continue;
@@ -144,12 +133,13 @@ test_hb_bingham(void)
 	int i, ntype[5] = { 0 };
 
 	for (i = 0; i < 20000; i++) {
-		b.h = 0.0005 + 0.0025 * urand();
-		b.b = 0.03 + 0.27 * urand();
-		b.eta = 0.01 + 2 * urand();
-		b.tau_y = urand() < 0.1 ? 0 : 10000 * urand();
-		b.U = urand() < 0.3 ? 0 : urand() - 0.5;
-		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		b.h = 0.0005 + 0.0025 * check_urand();
+		b.b = 0.03 + 0.27 * check_urand();
+		b.eta = 0.01 + 2 * check_urand();
+		b.tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
+		b.U = check_urand() < 0.3 ? 0 : check_urand() - 0.5;
+		Q = (check_urand() < 0.8 ? 1 : -1) *
+		    pow(10, -7 + 4 * check_urand());
 		if (slit_dpdx(&b, Q, &bs) != SLIT_OK)
 			continue;
 		s.U = b.U;
@@ -190,13 +180,14 @@ test_hb_sliding(void)
 	int i, r, ntype[5] = { 0 }, rt = 0;
 
 	for (i = 0; i < 20000; i++) {
-		s.n = 0.2 + 1.8 * urand();
-		s.K = 0.01 + 2 * urand();
-		s.tau_y = urand() < 0.1 ? 0 : 10000 * urand();
-		s.h = 0.0005 + 0.0025 * urand();
-		s.b = 0.03 + 0.27 * urand();
-		s.U = urand() < 0.3 ? 0 : urand() - 0.5;
-		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		s.n = 0.2 + 1.8 * check_urand();
+		s.K = 0.01 + 2 * check_urand();
+		s.tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
+		s.h = 0.0005 + 0.0025 * check_urand();
+		s.b = 0.03 + 0.27 * check_urand();
+		s.U = check_urand() < 0.3 ? 0 : check_urand() - 0.5;
+		Q = (check_urand() < 0.8 ? 1 : -1) *
+		    pow(10, -7 + 4 * check_urand());
 		r = hb_dpdx(&s, Q, &st);
 		CHECK(r == SLIT_OK);
 		if (r != SLIT_OK)
@@ -268,13 +259,14 @@ test_newtonian(void)
 	int i;
 
 	for (i = 0; i < 4000; i++) {
-		a.ro = 0.005 + 0.05 * urand();
-		a.ri = a.ro * (0.01 + 0.98 * urand());
-		a.K = 0.01 + 2 * urand();
+		a.ro = 0.005 + 0.05 * check_urand();
+		a.ri = a.ro * (0.01 + 0.98 * check_urand());
+		a.K = 0.01 + 2 * check_urand();
 		a.n = 1;
 		a.tau_y = 0;
-		a.U = urand() < 0.5 ? 0 : urand() - 0.5;
-		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		a.U = check_urand() < 0.5 ? 0 : check_urand() - 0.5;
+		Q = (check_urand() < 0.8 ? 1 : -1) *
+		    pow(10, -7 + 4 * check_urand());
 		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 		CHECK(st.type == SLIT_NO_PLUG);
 		Qc = q_newton(st.dpdx, a.K, a.ri, a.ro, a.U);
@@ -418,12 +410,30 @@ tanh_sinh(long double a, long double b, long double *I0, long double *J,
 	}
 }
 
+/* where sgn_t changes in [lo, hi], by 100 halvings: the midpoint moves
+ * to the low end where sgn_t is s (at_lo) or is not s (!at_lo) */
+static long double
+bisect_t(long double lo, long double hi, int s, int at_lo)
+{
+	long double m;
+	int q;
+
+	for (q = 0; q < 100; q++) {
+		m = (lo + hi) / 2;
+		if ((sgn_t(m) == s) == at_lo)
+			lo = m;
+		else
+			hi = m;
+	}
+	return (lo + hi) / 2;
+}
+
 /* u(ro) - 0 and Q from p' and C alone */
 static void
 integrate(const struct annulus *a, long double p, long double C,
     long double *uro, long double *Q, long double *S)
 {
-	long double bp[16], lo, hi, m, l2, h2, m1, m2, z, r1, I0 = 0, J = 0;
+	long double bp[16], lo, hi, l2, h2, m1, m2, z, r1, I0 = 0, J = 0;
 	int nb = 0, M = 1000, j, q, prev, cur;
 
 	Pt = p;
@@ -455,26 +465,10 @@ integrate(const struct annulus *a, long double p, long double C,
 						l2 = m1;
 				}
 				z = (l2 + h2) / 2;
-				l2 = lo;
-				h2 = z;
-				for (q = 0; q < 100; q++) {
-					m = (l2 + h2) / 2;
-					if (sgn_t(m) == prev)
-						l2 = m;
-					else
-						h2 = m;
-				}
-				bp[nb++] = (l2 + h2) / 2;
+				bp[nb++] = bisect_t(lo, z, prev, 1);
 				lo = z;
 			}
-			for (q = 0; q < 100; q++) {
-				m = (lo + hi) / 2;
-				if (sgn_t(m) == cur)
-					hi = m;
-				else
-					lo = m;
-			}
-			bp[nb++] = (lo + hi) / 2;
+			bp[nb++] = bisect_t(lo, hi, cur, 0);
 		}
 		prev = cur;
 	}
@@ -496,14 +490,15 @@ test_independent(void)
 	int i, r, ntype[5] = { 0 };
 
 	for (i = 0; i < 400; i++) {
-		a.ro = 0.005 + 0.05 * urand();
-		a.ri = a.ro * (0.05 + 0.94 * urand());
-		a.K = 0.01 + 2 * urand();
-		a.n = i % 5 == 0 ? 1 : 0.2 + 1.8 * urand();
-		a.tau_y = urand() < 0.15 ? 0 : 5000 * urand();
-		a.U = urand() < 0.3 ? 0 : (urand() - 0.5) * (urand() < 0.5 ?
-		    0.02 : 0.4);
-		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 4 * urand());
+		a.ro = 0.005 + 0.05 * check_urand();
+		a.ri = a.ro * (0.05 + 0.94 * check_urand());
+		a.K = 0.01 + 2 * check_urand();
+		a.n = i % 5 == 0 ? 1 : 0.2 + 1.8 * check_urand();
+		a.tau_y = check_urand() < 0.15 ? 0 : 5000 * check_urand();
+		a.U = check_urand() < 0.3 ? 0 : (check_urand() - 0.5) *
+		    (check_urand() < 0.5 ? 0.02 : 0.4);
+		Q = (check_urand() < 0.8 ? 1 : -1) *
+		    pow(10, -7 + 4 * check_urand());
 		r = annulus_dpdx(&a, Q, &st);
 		CHECK(r == SLIT_OK);
 		if (r != SLIT_OK)
@@ -577,13 +572,14 @@ test_roundtrips(void)
 	int i, r, nt = 0, nk = 0, nmult = 0;
 
 	for (i = 0; i < 600; i++) {
-		a.ro = 0.005 + 0.05 * urand();
-		a.ri = a.ro * (0.3 + 0.69 * urand());
-		a.K = 0.01 + 2 * urand();
-		a.n = i % 3 == 0 ? 1 : 0.3 + 1.5 * urand();
-		a.tau_y = urand() < 0.1 ? 0 : 5000 * urand();
-		a.U = urand() < 0.4 ? 0 : (urand() - 0.5) * 0.05;
-		Q = (urand() < 0.8 ? 1 : -1) * pow(10, -7 + 3 * urand());
+		a.ro = 0.005 + 0.05 * check_urand();
+		a.ri = a.ro * (0.3 + 0.69 * check_urand());
+		a.K = 0.01 + 2 * check_urand();
+		a.n = i % 3 == 0 ? 1 : 0.3 + 1.5 * check_urand();
+		a.tau_y = check_urand() < 0.1 ? 0 : 5000 * check_urand();
+		a.U = check_urand() < 0.4 ? 0 : (check_urand() - 0.5) * 0.05;
+		Q = (check_urand() < 0.8 ? 1 : -1) *
+		    pow(10, -7 + 3 * check_urand());
 		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 		CHECK(annulus_solve_Q(&a, st.dpdx, &x, &st2) == SLIT_OK);
 		d = fabs(x - Q) / (fabs(Q) + PI * (a.ro - a.ri) * (a.ro +
@@ -709,6 +705,7 @@ int
 main(int argc, char **argv)
 {
 	(void)argc;
+	check_seed(0x2545f4914f6cdd1dULL);
 	test_quad();
 	test_misc();
 	test_hb_fixed();

@@ -22,7 +22,6 @@
 
 #define PI	3.14159265358979323846
 
-static double	urand(void);
 static double	Tcos(int, double);
 static double	umap(double, double, double);
 static double	direct_eval(int, const int *, const double *, const double *);
@@ -30,6 +29,11 @@ static void	setup(struct cheb_model *, int, const char *const *,
 		    const int *, int);
 static int	fit(const struct cheb_model *, int, long, int, size_t,
 		    const double *, const double *, struct cheb_sums *);
+static int	fit_model(const struct cheb_model *, int, size_t,
+		    const double *, const double *, struct cheb_sums *,
+		    struct cheb_model *);
+static void	max_diff(const double *, const double *, int, double *,
+		    double *);
 static void	test_basis(void);
 static void	test_grid_coef(void);
 static void	test_shepard_direct(void);
@@ -48,17 +52,6 @@ static void	test_eval(void);
 static void	test_cv(void);
 
 static const char *const names3[] = { "x", "v", "E" };
-static unsigned long long rng = 0x9E3779B97F4A7C15ULL;
-
-static double
-urand(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return (double)(rng >> 11) / 9007199254740992.0;
-}
-
 static double
 Tcos(int n, double u)
 {
@@ -138,6 +131,34 @@ fit(const struct cheb_model *m, int folds, long cvblock, int threads,
 	return r;
 }
 
+/* fit() then cheb_fit() without a ridge: 0, or -1 with the failure
+ * checked and said */
+static int
+fit_model(const struct cheb_model *m, int threads, size_t n, const double *X,
+    const double *Y, struct cheb_sums *s, struct cheb_model *fm)
+{
+	char err[256] = "";
+
+	if (fit(m, 1, 1, threads, n, X, Y, s) != 0 ||
+	    cheb_fit(s, 0, fm, err, sizeof(err)) != 0) {
+		CHECK_MSG(0, "%s", err);
+		return -1;
+	}
+	return 0;
+}
+
+/* the largest |c[i] - x[i]| into *bad and |x[i]| into *big, i < n */
+static void
+max_diff(const double *c, const double *x, int n, double *bad, double *big)
+{
+	int i;
+
+	for (i = 0; i < n; i++) {
+		*bad = fmax(*bad, fabs(c[i] - x[i]));
+		*big = fmax(*big, fabs(x[i]));
+	}
+}
+
 static void
 test_basis(void)
 {
@@ -182,7 +203,7 @@ test_grid_coef(void)
 	size_t k, nn = 90;
 
 	for (k = 0; k < 24; k++)
-		c[k] = urand() * 2 - 1;
+		c[k] = check_urand() * 2 - 1;
 	for (k = 0; k < nn; k++) {
 		idx[0] = (int)(k / 15);
 		idx[1] = (int)(k / 3 % 5);
@@ -216,11 +237,11 @@ test_shepard_direct(void)
 	char err[256];
 
 	for (t = 0; t < NR; t++) {
-		X[3 * t] = 0.02 * (urand() - 0.5);
-		X[3 * t + 1] = urand() - 0.3;
-		X[3 * t + 2] = 3 * urand();
+		X[3 * t] = 0.02 * (check_urand() - 0.5);
+		X[3 * t + 1] = check_urand() - 0.3;
+		X[3 * t + 2] = 3 * check_urand();
 		Y[t] = 1000 * sin(40 * X[3 * t]) + 300 * X[3 * t + 1] *
-		    X[3 * t + 2] + 50 * urand();
+		    X[3 * t + 2] + 50 * check_urand();
 	}
 	for (d = 0; d < 3; d++) {
 		lo[d] = INFINITY;
@@ -367,15 +388,14 @@ test_lsq_recover(void)
 	double big = 0, bad = 0;
 	struct cheb_model m, fm;
 	struct cheb_sums s;
-	char err[256];
 
 	for (k = 0; k < P; k++) {
-		c[k] = (urand() - 0.5) * 1000;
+		c[k] = (check_urand() - 0.5) * 1000;
 		big = fmax(big, fabs(c[k]));
 	}
 	for (t = 0; t < NR; t++) {
 		for (d = 0; d < 3; d++) {
-			X[3 * t + d] = lo[d] + (hi[d] - lo[d]) * urand();
+			X[3 * t + d] = lo[d] + (hi[d] - lo[d]) * check_urand();
 			u[d] = umap(X[3 * t + d], lo[d], hi[d]);
 		}
 		Y[t] = direct_eval(3, deg, c, u);
@@ -383,9 +403,7 @@ test_lsq_recover(void)
 	setup(&m, 3, names3, deg, CHEB_LSQ);
 	memcpy(m.lo, lo, sizeof(lo));
 	memcpy(m.hi, hi, sizeof(hi));
-	if (fit(&m, 1, 1, 2, NR, X, Y, &s) != 0 ||
-	    cheb_fit(&s, 0, &fm, err, sizeof(err)) != 0) {
-		CHECK_MSG(0, "%s", err);
+	if (fit_model(&m, 2, NR, X, Y, &s, &fm) != 0) {
 		free(X);
 		return;
 	}
@@ -414,9 +432,10 @@ test_lsq_vs_qr(void)
 	char err[256];
 
 	for (t = 0; t < NR; t++) {
-		X[2 * t] = urand() * 2 - 1;
-		X[2 * t + 1] = urand() * 2 - 1;
-		Y[t] = exp(X[2 * t]) * sin(3 * X[2 * t + 1]) + 0.1 * urand();
+		X[2 * t] = check_urand() * 2 - 1;
+		X[2 * t + 1] = check_urand() * 2 - 1;
+		Y[t] = exp(X[2 * t]) * sin(3 * X[2 * t + 1]) +
+		    0.1 * check_urand();
 		b[t] = Y[t];
 		sff += Y[t] * Y[t];
 		for (i = 0; i <= 5; i++)
@@ -428,16 +447,11 @@ test_lsq_vs_qr(void)
 	setup(&m, 2, nm, deg, CHEB_LSQ);
 	m.lo[0] = m.lo[1] = -1;
 	m.hi[0] = m.hi[1] = 1;
-	if (fit(&m, 1, 1, 3, NR, X, Y, &s) != 0 ||
-	    cheb_fit(&s, 0, &fm, err, sizeof(err)) != 0) {
-		CHECK_MSG(0, "%s", err);
+	if (fit_model(&m, 3, NR, X, Y, &s, &fm) != 0) {
 		free(A);
 		return;
 	}
-	for (i = 0; i < P; i++) {
-		bad = fmax(bad, fabs(fm.c[i] - x[i]));
-		big = fmax(big, fabs(x[i]));
-	}
+	max_diff(fm.c, x, P, &bad, &big);
 	CHECK_MSG(bad < 1e-10 * big, "lsq vs QR: %g", bad);
 	CHECK_REL(fm.e, resid / sqrt(sff), 1e-8);
 	/* a ridge shrinks the coefficients and raises the error */
@@ -465,7 +479,6 @@ test_lsq_illcond(void)
 	double x[P], w[3 * P], resid, rc, bad = 0, big = 0, sff = 0;
 	struct cheb_model m, fm;
 	struct cheb_sums s;
-	char err[256];
 
 	for (t = 0; t < NR; t++) {
 		X[t] = (t + 0.5) / NR;
@@ -480,16 +493,11 @@ test_lsq_illcond(void)
 	setup(&m, 1, nm, deg, CHEB_LSQ);
 	m.lo[0] = -1;
 	m.hi[0] = 1;
-	if (fit(&m, 1, 1, 2, NR, X, Y, &s) != 0 ||
-	    cheb_fit(&s, 0, &fm, err, sizeof(err)) != 0) {
-		CHECK_MSG(0, "%s", err);
+	if (fit_model(&m, 2, NR, X, Y, &s, &fm) != 0) {
 		free(A);
 		return;
 	}
-	for (i = 0; i < P; i++) {
-		bad = fmax(bad, fabs(fm.c[i] - x[i]));
-		big = fmax(big, fabs(x[i]));
-	}
+	max_diff(fm.c, x, P, &bad, &big);
 	CHECK_MSG(fm.cond > 1e19, "cond only %g", fm.cond);
 	CHECK_MSG(bad < 1e-4 * big, "lsq vs QR: %g of %g", bad, big);
 	CHECK_REL(fm.e, resid / sqrt(sff), 1e-6);
@@ -513,8 +521,8 @@ test_constant(void)
 	size_t k;
 
 	for (t = 0; t < NR; t++) {
-		X[3 * t] = urand();
-		X[3 * t + 1] = urand();
+		X[3 * t] = check_urand();
+		X[3 * t + 1] = check_urand();
 		X[3 * t + 2] = 0.5;
 		u[0] = umap(X[3 * t], 0, 1);
 		u[1] = umap(X[3 * t + 1], 0, 1);
@@ -527,9 +535,7 @@ test_constant(void)
 		m.hi[0] = m.hi[1] = 1;
 		m.nodes[0] = m.nodes[1] = 40;
 		m.nodes[2] = 5;
-		if (fit(&m, 1, 1, 2, NR, X, Y, &s) != 0 ||
-		    cheb_fit(&s, 0, &fm, err, sizeof(err)) != 0) {
-			CHECK_MSG(0, "%s", err);
+		if (fit_model(&m, 2, NR, X, Y, &s, &fm) != 0) {
 			return;
 		}
 		CHECK(fm.lo[2] == 0.5 && fm.hi[2] == 0.5);
@@ -590,9 +596,9 @@ test_duplicates(void)
 	size_t k;
 
 	for (t = 0; t < NR; t++) {
-		X[3 * t] = urand();
-		X[3 * t + 1] = urand();
-		X[3 * t + 2] = urand();
+		X[3 * t] = check_urand();
+		X[3 * t + 1] = check_urand();
+		X[3 * t + 2] = check_urand();
 		Y[t] = X[3 * t] * X[3 * t + 1] + sin(X[3 * t + 2]);
 	}
 	memcpy(X + 3 * NR, X, 3 * NR * sizeof(double));
@@ -629,10 +635,10 @@ test_threads(void)
 	int same;
 
 	for (t = 0; t < NR; t++) {
-		X[3 * t] = urand();
-		X[3 * t + 1] = urand();
-		X[3 * t + 2] = urand();
-		Y[t] = urand();
+		X[3 * t] = check_urand();
+		X[3 * t + 1] = check_urand();
+		X[3 * t + 2] = check_urand();
+		Y[t] = check_urand();
 	}
 	setup(&m, 3, names3, deg, CHEB_SHEPARD);
 	if (fit(&m, 3, 100, 1, NR, X, Y, &s0)) {
@@ -673,10 +679,11 @@ test_partial(void)
 	FILE *fp;
 
 	for (t = 0; t < NR; t++) {
-		X[3 * t] = urand() - 0.5;
-		X[3 * t + 1] = 2 * urand();
-		X[3 * t + 2] = urand();
-		Y[t] = 100 * X[3 * t] + X[3 * t + 1] * X[3 * t + 2] + urand();
+		X[3 * t] = check_urand() - 0.5;
+		X[3 * t + 1] = 2 * check_urand();
+		X[3 * t + 2] = check_urand();
+		Y[t] = 100 * X[3 * t] + X[3 * t + 1] * X[3 * t + 2] +
+		    check_urand();
 	}
 	for (meth = 0; meth < 2; meth++) {
 		setup(&m, 3, names3, deg, meth ? CHEB_SHEPARD : CHEB_LSQ);
@@ -752,8 +759,8 @@ test_partial_stream(void)
 	FILE *fp;
 
 	for (t = 0; t < NR; t++) {
-		X[2 * t] = urand();
-		X[2 * t + 1] = urand();
+		X[2 * t] = check_urand();
+		X[2 * t + 1] = check_urand();
 		Y[t] = X[2 * t] - X[2 * t + 1] * X[2 * t + 1];
 	}
 	setup(&m, 2, nm, deg, CHEB_SHEPARD);
@@ -821,7 +828,8 @@ test_model_file(void)
 	m.ncoef = 60;
 	m.c = malloc(60 * sizeof(double));
 	for (k = 0; k < 60; k++)
-		m.c[k] = (urand() - 0.5) * pow(10, (int)(urand() * 30) - 15);
+		m.c[k] = (check_urand() - 0.5) *
+		    pow(10, (int)(check_urand() * 30) - 15);
 	fp = tmpfile();
 	CHECK(cheb_model_write(fp, &m) == 0);
 	rewind(fp);
@@ -834,9 +842,9 @@ test_model_file(void)
 	CHECK(strcmp(r.derived, "v") == 0 && r.dwindow == 2);
 	CHECK(r.ncoef == 60 && memcmp(r.c, m.c, 60 * sizeof(double)) == 0);
 	for (t = 0; t < 1000; t++) {
-		v[0] = 0.06 * (urand() - 0.5);
-		v[1] = urand() - 0.5;
-		v[2] = 5000 * (urand() - 0.5);
+		v[0] = 0.06 * (check_urand() - 0.5);
+		v[1] = check_urand() - 0.5;
+		v[2] = 5000 * (check_urand() - 0.5);
 		y1 = cheb_eval(&m, v, &c1);
 		y2 = cheb_eval(&r, v, &c2);
 		if (memcmp(&y1, &y2, sizeof(y1)) != 0 || c1 != c2)
@@ -936,12 +944,13 @@ test_eval(void)
 	m.ncoef = cheb_ncoef(4, deg);
 	m.c = malloc(m.ncoef * sizeof(double));
 	for (k = 0; k < m.ncoef; k++)
-		m.c[k] = urand() - 0.5;
+		m.c[k] = check_urand() - 0.5;
 	for (t = 0; t < 2000; t++) {
 		out = 0;
 		for (d = 0; d < 4; d++) {
-			v[d] = m.lo[d] - 1 + (m.hi[d] - m.lo[d] + 2) * urand();
-			if (d == 2 && urand() < 0.5)
+			v[d] = m.lo[d] - 1 + (m.hi[d] - m.lo[d] + 2) *
+			    check_urand();
+			if (d == 2 && check_urand() < 0.5)
 				v[d] = -v[d];
 			x = d == 2 ? fabs(v[d]) : v[d];
 			if (x < m.lo[d] || x > m.hi[d])
@@ -978,10 +987,10 @@ test_cv(void)
 	size_t n;
 
 	for (t = 0; t < NR; t++) {
-		X[2 * t] = urand();
-		X[2 * t + 1] = urand();
+		X[2 * t] = check_urand();
+		X[2 * t + 1] = check_urand();
 		Y[t] = exp(X[2 * t]) * cos(4 * X[2 * t + 1]) + 0.01 *
-		    (urand() - 0.5);
+		    (check_urand() - 0.5);
 	}
 	for (meth = 0; meth < 2; meth++)
 		for (pass = 0; pass < 2; pass++) {
@@ -1037,6 +1046,7 @@ int
 main(int argc, char **argv)
 {
 	(void)argc;
+	check_seed(0x9E3779B97F4A7C15ULL);
 	test_basis();
 	test_grid_coef();
 	test_shepard_direct();

@@ -15,21 +15,10 @@
 #include "ident.h"
 #include "ident_hb.h"
 
-static unsigned long long rng = 0x853c49e6748fea9bULL;
-
-static double
-urand(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return (double)(rng >> 11) * (1.0 / 9007199254740992.0);
-}
-
 static double
 gauss(void)
 {
-	double u = urand(), v = urand();
+	double u = check_urand(), v = check_urand();
 
 	return sqrt(-2 * log(u + 1e-300)) * cos(6.283185307179586 * v);
 }
@@ -43,9 +32,9 @@ test_exact(void)
 	int i, j;
 
 	for (i = 0; i < 200; i++) {
-		ty = urand() < 0.1 ? 0 : 1000 * urand();
-		K = 0.05 + 20 * urand();
-		n = 0.2 + 1.6 * urand();
+		ty = check_urand() < 0.1 ? 0 : 1000 * check_urand();
+		K = 0.05 + 20 * check_urand();
+		n = 0.2 + 1.6 * check_urand();
 		hb_acc_init(&a, 0, INFINITY);
 		for (j = 0; j <= 40; j++) {
 			g = 0.01 * pow(10, j / 10.0);
@@ -195,6 +184,7 @@ int
 main(int argc, char **argv)
 {
 	(void)argc;
+	check_seed(0x853c49e6748fea9bULL);
 	test_exact();
 	test_noise();
 	test_bingham();

@@ -16,7 +16,6 @@
 
 #define N	7
 
-static double	urand(void);
 static double	binom(int, int);
 static void	test_chol(void);
 static void	test_chol_singular(void);
@@ -26,18 +25,6 @@ static void	test_qr_exact(void);
 static void	test_qr_line(void);
 static void	test_qr_cond(void);
 static void	test_qr_rank(void);
-
-static unsigned long long rng = 88172645463325252ULL;
-
-/* xorshift64: the same numbers on every machine */
-static double
-urand(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return (double)(rng >> 11) / 9007199254740992.0;
-}
 
 static double
 binom(int n, int k)
@@ -58,7 +45,7 @@ test_chol(void)
 	size_t i, j, k;
 
 	for (i = 0; i < N * N; i++)
-		B[i] = urand() - 0.5;
+		B[i] = check_urand() - 0.5;
 	for (i = 0; i < N; i++)
 		for (j = 0; j < N; j++) {
 			for (k = 0, s = i == j; k < N; k++)
@@ -157,7 +144,7 @@ test_qr_exact(void)
 	size_t i, j;
 
 	for (i = 0; i < M * K; i++)
-		A[i] = urand() * 2 - 1;
+		A[i] = check_urand() * 2 - 1;
 	for (i = 0; i < M; i++) {
 		for (j = 0, s = 0; j < K; j++)
 			s += A[i * K + j] * want[j];
@@ -181,7 +168,7 @@ test_qr_line(void)
 
 	for (i = 0; i < M; i++) {
 		t[i] = (double)i / 7;
-		y[i] = 3 - 0.5 * t[i] + (urand() - 0.5);
+		y[i] = 3 - 0.5 * t[i] + (check_urand() - 0.5);
 		A[2 * i] = 1;
 		A[2 * i + 1] = t[i];
 		st += t[i];
@@ -223,8 +210,8 @@ test_qr_rank(void)
 	size_t i;
 
 	for (i = 0; i < M; i++) {
-		A[3 * i] = urand();
-		A[3 * i + 1] = urand();
+		A[3 * i] = check_urand();
+		A[3 * i + 1] = check_urand();
 		A[3 * i + 2] = A[3 * i] - 2 * A[3 * i + 1];
 		b[i] = 1;
 	}
@@ -236,6 +223,7 @@ int
 main(int argc, char **argv)
 {
 	(void)argc;
+	check_seed(88172645463325252ULL);
 	test_chol();
 	test_chol_singular();
 	test_rcond_diag();

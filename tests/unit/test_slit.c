@@ -25,7 +25,6 @@ struct rec {
 	double Q;
 };
 
-static double	urand(void);
 static double	f_dottie(double, void *);
 static double	f_cube2(double, void *);
 static double	f_step(double, void *);
@@ -56,18 +55,6 @@ static void	test_special(void);
 static void	test_inverses(void);
 static void	test_approx_table(void);
 static void	test_misc(void);
-
-static unsigned long long rng = 0x9e3779b97f4a7c15ULL;
-
-/* xorshift64: deterministic, uniform on [0, 1) */
-static double
-urand(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return (double)(rng >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /* ---- roots ---- */
 
@@ -203,13 +190,13 @@ test_newtonian(void)
 	/* physical units: p' = 12 eta (Q - b h U/2)/(b h^3), the stresses of
 	 * u = U y/h + p' y (h - y)/(2 eta) */
 	for (k = 0; k < 200; k++) {
-		sl.h = 0.5e-3 + 2.5e-3 * urand();
-		sl.b = 0.01 + 0.29 * urand();
-		sl.eta = 0.01 + 2 * urand();
-		sl.U = k % 4 == 0 ? 0 : 0.5 * (2 * urand() - 1);
+		sl.h = 0.5e-3 + 2.5e-3 * check_urand();
+		sl.b = 0.01 + 0.29 * check_urand();
+		sl.eta = 0.01 + 2 * check_urand();
+		sl.U = k % 4 == 0 ? 0 : 0.5 * (2 * check_urand() - 1);
 		sl.tau_y = 0;
-		Q = (k % 7 == 0 ? 0 : 1) * pow(10, -7 + 4 * urand()) *
-		    (urand() < 0.5 ? -1 : 1);
+		Q = (k % 7 == 0 ? 0 : 1) * pow(10, -7 + 4 * check_urand()) *
+		    (check_urand() < 0.5 ? -1 : 1);
 		if (Q == 0 && sl.U == 0)
 			continue;
 		CHECK(slit_dpdx(&sl, Q, &st) == SLIT_OK);
@@ -619,17 +606,17 @@ random_rec(void)
 {
 	struct rec r;
 
-	r.sl.h = 0.5e-3 + 2.5e-3 * urand();
-	r.sl.b = 0.01 + 0.29 * urand();
-	r.sl.eta = pow(10, -2 + log10(200) * urand());
-	r.sl.U = 0.5 * (2 * urand() - 1);
-	r.sl.tau_y = 1e4 * urand();
-	r.Q = pow(10, -7 + 4 * urand()) * (urand() < 0.5 ? -1 : 1);
-	if (urand() < 0.2)
-		r.sl.tau_y *= pow(10, -8 * urand());
-	if (urand() < 0.15)
+	r.sl.h = 0.5e-3 + 2.5e-3 * check_urand();
+	r.sl.b = 0.01 + 0.29 * check_urand();
+	r.sl.eta = pow(10, -2 + log10(200) * check_urand());
+	r.sl.U = 0.5 * (2 * check_urand() - 1);
+	r.sl.tau_y = 1e4 * check_urand();
+	r.Q = pow(10, -7 + 4 * check_urand()) * (check_urand() < 0.5 ? -1 : 1);
+	if (check_urand() < 0.2)
+		r.sl.tau_y *= pow(10, -8 * check_urand());
+	if (check_urand() < 0.15)
 		r.sl.U = 0;
-	if (urand() < 0.05)
+	if (check_urand() < 0.05)
 		r.Q = 0;
 	if (r.Q == 0 && r.sl.U == 0)
 		r.sl.U = 0.1;
@@ -1095,6 +1082,7 @@ int
 main(int argc, char **argv)
 {
 	(void)argc;
+	check_seed(0x9e3779b97f4a7c15ULL);
 	test_roots();
 	test_newtonian();
 	test_cubic();

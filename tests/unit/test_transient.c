@@ -46,6 +46,9 @@ static void	test_limits(void);
 static void	test_t_hat(void);
 static void	test_bad_input(void);
 static double	fd_power(double, void *);
+static int	fd_make(struct tr_fd *, double, double, enum tr_law, long,
+	    double);
+static int	fd_advance_p(struct tr_fd *, double, double);
 static void	test_fd_linear(void);
 static void	test_fd_steady(void);
 static void	test_fd_field_off(void);
@@ -359,15 +362,7 @@ test_bad_input(void)
 	CHECK(tr_series_u(&ser, 0, 1e-14, 1e-12, &x, NULL) == TR_ETERMS);
 	CHECK(isnan(tr_coef(&st, 0)));
 	tr_series_free(&ser);
-	memset(&fd, 0, sizeof(fd));
-	fd.h = 1e-3;
-	fd.b = 0.1;
-	fd.eta = 0.1;
-	fd.rho = 0;
-	fd.reg = 1e-5;
-	fd.n = 100;
-	fd.tol = 1e-5;
-	CHECK(tr_fd_init(&fd) == TR_EDOMAIN);
+	CHECK(fd_make(&fd, 1e-3, 0, TR_BIVISCOUS, 100, 1e-5) == TR_EDOMAIN);
 	fd.rho = 1000;
 	fd.reg = 1;
 	CHECK(tr_fd_init(&fd) == TR_EDOMAIN);
@@ -380,6 +375,33 @@ test_bad_input(void)
 	d.t1 = -1;
 	CHECK(tr_fd_advance(&fd, &d) == TR_EDOMAIN);
 	tr_fd_free(&fd);
+}
+
+/* the finite-difference solver for gap h, density rho, the law, n cells
+ * and tolerance tol (b = 0.1 m, eta = 0.1 Pa s, reg = 1e-5), initialised */
+static int
+fd_make(struct tr_fd *fd, double h, double rho, enum tr_law law, long n,
+    double tol)
+{
+	memset(fd, 0, sizeof(*fd));
+	fd->h = h;
+	fd->b = 0.1;
+	fd->eta = 0.1;
+	fd->rho = rho;
+	fd->law = law;
+	fd->reg = 1e-5;
+	fd->n = n;
+	fd->tol = tol;
+	return tr_fd_init(fd);
+}
+
+/* advance to time t at the constant pressure gradient p, tau_y = 0 */
+static int
+fd_advance_p(struct tr_fd *fd, double t, double p)
+{
+	struct tr_drive d = { 0, t, p, 0 };
+
+	return tr_fd_advance(fd, &d);
 }
 
 static double
@@ -400,32 +422,18 @@ test_fd_linear(void)
 	struct tr_start st;
 	struct tr_series ser;
 	struct tr_fd fd;
-	struct tr_drive d;
 	double th, p, us, y;
 	long i;
 	size_t j;
 
-	memset(&fd, 0, sizeof(fd));
-	fd.h = f.h;
-	fd.b = 0.1;
-	fd.eta = 0.1;
-	fd.rho = 1000;
-	fd.law = TR_BIVISCOUS;
-	fd.reg = 1e-5;
-	fd.n = 400;
-	fd.tol = 1e-6;
-	CHECK(tr_fd_init(&fd) == TR_OK);
+	CHECK(fd_make(&fd, f.h, 1000, TR_BIVISCOUS, 400, 1e-6) == TR_OK);
 	th = tr_t_hat(fd.rho, fd.h, fd.eta);
 	p = 12 * fd.eta * f.U0 / (f.h * f.h);
 	tr_fd_set(&fd, 0, fd_power, &f, p, 0);
 	tr_start_power(50, &st);
 	tr_series_init(&ser, &st);
 	for (j = 0; j < sizeof(taus) / sizeof(taus[0]); j++) {
-		d.flow = 0;
-		d.t1 = taus[j] * th;
-		d.x1 = p;
-		d.tau_y1 = 0;
-		CHECK(tr_fd_advance(&fd, &d) == TR_OK);
+		CHECK(fd_advance_p(&fd, taus[j] * th, p) == TR_OK);
 		/* the whole profile, at every 40th node */
 		for (i = 0; i <= fd.n; i += 40) {
 			y = fd.h / 2 * (double)i / (double)fd.n;
@@ -456,16 +464,7 @@ test_fd_steady(void)
 	for (law = 0; law < 2; law++)
 		for (i = 0; i < sizeof(hs) / sizeof(hs[0]); i++)
 			for (j = 0; j < sizeof(Qs) / sizeof(Qs[0]); j++) {
-				memset(&fd, 0, sizeof(fd));
-				fd.h = hs[i];
-				fd.b = 0.1;
-				fd.eta = 0.1;
-				fd.rho = 100;
-				fd.law = law;
-				fd.reg = 1e-5;
-				fd.n = 400;
-				fd.tol = 1e-5;
-				tr_fd_init(&fd);
+				fd_make(&fd, hs[i], 100, law, 400, 1e-5);
 				sl.U = 0;
 				sl.tau_y = 1000;
 				sl.eta = 0.1;
@@ -504,21 +503,12 @@ test_fd_field_off(void)
 	struct tr_start st;
 	struct tr_series ser;
 	struct tr_fd fd;
-	struct tr_drive d;
 	double th, p, us;
 	size_t i, j;
 
 	for (i = 0; i < sizeof(U0s) / sizeof(U0s[0]); i++) {
-		memset(&fd, 0, sizeof(fd));
-		fd.h = 1e-3;
-		fd.b = 0.1;
-		fd.eta = 0.1;
-		fd.rho = 100;
-		fd.law = i == 1 ? TR_PAPANASTASIOU : TR_BIVISCOUS;
-		fd.reg = 1e-5;
-		fd.n = 400;
-		fd.tol = 1e-5;
-		tr_fd_init(&fd);
+		fd_make(&fd, 1e-3, 100,
+		    i == 1 ? TR_PAPANASTASIOU : TR_BIVISCOUS, 400, 1e-5);
 		th = tr_t_hat(fd.rho, fd.h, fd.eta);
 		p = 12 * fd.eta * U0s[i] / (fd.h * fd.h);
 		CHECK(tr_fd_steady(&fd, 0, 0, p, 1000) == TR_OK);
@@ -527,11 +517,7 @@ test_fd_field_off(void)
 		tr_series_init(&ser, &st);
 		fd.tau_y = 0;		/* switched off at t = 0 */
 		for (j = 0; j < sizeof(taus) / sizeof(taus[0]); j++) {
-			d.flow = 0;
-			d.t1 = taus[j] * th;
-			d.x1 = p;
-			d.tau_y1 = 0;
-			CHECK(tr_fd_advance(&fd, &d) == TR_OK);
+			CHECK(fd_advance_p(&fd, taus[j] * th, p) == TR_OK);
 			tr_series_u(&ser, 0, taus[j], 1e-12, &us, NULL);
 			CHECK_MSG(fabs(fd.u[fd.n] / U0s[i] - us) < 1e-4, "U0 %g "
 			    "tau %g: fd %.9g series %.9g", U0s[i], taus[j],
@@ -588,16 +574,7 @@ test_rise_fall(void)
 	    "h/mm  t_hat/ms  P      jump  ms      t_hat    ms      t_hat    "
 	    "ms      t_hat    ms      t_hat\n");
 	for (i = 0; i < sizeof(hs) / sizeof(hs[0]); i++) {
-		memset(&fd, 0, sizeof(fd));
-		fd.h = hs[i];
-		fd.b = 0.1;
-		fd.eta = 0.1;
-		fd.rho = 100;
-		fd.law = TR_BIVISCOUS;
-		fd.reg = 1e-5;
-		fd.n = 200;
-		fd.tol = 1e-5;
-		tr_fd_init(&fd);
+		fd_make(&fd, hs[i], 100, TR_BIVISCOUS, 200, 1e-5);
 		th = tr_t_hat(fd.rho, fd.h, fd.eta);
 		sl.h = hs[i];
 		slit_dpdx(&sl, Q, &ss);
