@@ -56,7 +56,7 @@ $(B)/bin/%: cmd/%.c $(B)/liberkit.a lib/*.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Ilib $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/liberkit.a $(LDLIBS)
 
-$(B)/tests/%: tests/unit/%.c $(B)/liberkit.a lib/*.h tests/unit/check.h
+$(B)/tests/%: tests/unit/%.c $(B)/liberkit.a lib/*.h tests/unit/*.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Ilib -Itests/unit $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/liberkit.a $(LDLIBS)
 

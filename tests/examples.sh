@@ -42,14 +42,12 @@ case $jobs in ''|*[!0-9]*|0) echo "examples.sh: -j wants a count" >&2; exit 2 ;;
 B=${1:?usage: examples.sh [-jN] BUILDDIR [page ...]}
 shift
 top=$(cd "$(dirname "$0")/.." && pwd)
-case $B in /*) ;; *) B=$top/$B ;; esac
+. "$top/tests/lib.sh"
+test_builddir
 PATH=$B/bin:$PATH
-LC_ALL=C
 GNUTERM=dumb
-export PATH LC_ALL GNUTERM
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-examples.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+export PATH GNUTERM
+test_tmp examples
 . "$top/tests/data.sh"
 erkit_data "$tmp" || exit 1
 have_gnuplot=0
@@ -219,6 +217,7 @@ run_page() {
 }
 
 worker() {
+	shift
 	for pg in "$@"; do
 		mkdir "$tmp/claim/$(basename "$pg")" 2>/dev/null || continue
 		case $pg in /*) ;; README) pg=$top/README ;; *) pg=$top/$pg ;; esac
@@ -226,12 +225,7 @@ worker() {
 	done
 }
 echo "examples ($(basename "$B")): $# pages, $jobs at a time"
-i=1
-while [ $i -le "$jobs" ]; do
-	worker "$@" &
-	i=$((i + 1))
-done
-wait
+test_workers "$jobs" worker "$@"
 
 pass=0 fail=0 blocks=0 none= skipped=
 for pg in "$@"; do

@@ -5,8 +5,7 @@
 # Usage: sh tests/lint-man.sh [page ...]
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
-LC_ALL=C
-export LC_ALL
+. "$top/tests/lib.sh"
 
 if command -v mandoc >/dev/null 2>&1; then
 	# -W warning: warnings and worse; style hints are not failures.

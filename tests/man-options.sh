@@ -9,11 +9,9 @@ set -u
 B=${1:?usage: man-options.sh BUILDDIR [program ...]}
 shift
 top=$(cd "$(dirname "$0")/.." && pwd)
-case $B in /*) ;; *) B=$top/$B ;; esac
-LC_ALL=C
-export LC_ALL
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-manopt.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
+. "$top/tests/lib.sh"
+test_builddir
+test_tmp manopt
 # by default every program with a page in man/ (a new page is checked
 # as soon as it is there)
 if [ $# -eq 0 ]; then

@@ -7,10 +7,8 @@
 # Usage: sh tests/man-paths.sh
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
-LC_ALL=C
-export LC_ALL
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-manpaths.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
+. "$top/tests/lib.sh"
+test_tmp manpaths
 # the pages as make install installs them (no build needed for these)
 (cd "$top" && make -s install-man DESTDIR="$tmp/root" PREFIX=/usr) ||
     { echo "FAIL man-paths: make install-man failed"; exit 1; }

@@ -16,29 +16,11 @@ set -u
 B=${1:?usage: property.sh BUILDDIR [rounds]}
 rounds=${2:-15}
 top=$(cd "$(dirname "$0")/.." && pwd)
-case $B in /*) ;; *) B=$top/$B ;; esac
-PATH=$B/bin:$B/tests:$PATH
-LC_ALL=C
-export PATH LC_ALL
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-property.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
-
-cat >"$tmp/hand.model" <<'EOF'
-# erfit model 1
-# target f
-# variables x v
-# absolute -
-# lower -1 0
-# upper 1 2
-# degree 2 1
-# method lsq
-0 0 1.5
-0 1 0
-1 0 -2
-1 1 0
-2 0 0
-2 1 0.25
-EOF
+. "$top/tests/lib.sh"
+test_builddir
+test_path
+test_tmp property
+hand_model "$tmp/hand.model"
 
 # program, its options, its used columns, and the physically impossible
 # values of some of them (COLUMN=VALUE ...)

@@ -11,11 +11,9 @@ B=${1:?usage: rss.sh BUILDDIR [records [bound KB]]}
 n=${2:-1000000}
 bound=${3:-16384}
 top=$(cd "$(dirname "$0")/.." && pwd)
-case $B in /*) ;; *) B=$top/$B ;; esac
-LC_ALL=C
-export LC_ALL
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-rss.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
+. "$top/tests/lib.sh"
+test_builddir
+test_tmp rss
 
 # peak RSS of a command, from wait4() (no GNU time needed)
 cat >"$tmp/maxrss.c" <<'EOF'
@@ -47,22 +45,7 @@ main(int argc, char **argv)
 EOF
 ${CC:-cc} -O1 -o "$tmp/maxrss" "$tmp/maxrss.c" || exit 1
 
-cat >"$tmp/hand.model" <<'EOF'
-# erfit model 1
-# target f
-# variables x v
-# absolute -
-# lower -1 0
-# upper 1 2
-# degree 2 1
-# method lsq
-0 0 1.5
-0 1 0
-1 0 -2
-1 1 0
-2 0 0
-2 1 0.25
-EOF
+hand_model "$tmp/hand.model"
 
 # records N: varied values (every profile type of the slit), checked count
 flow() {

@@ -12,9 +12,8 @@ case $jobs in ''|*[!0-9]*|0) echo "run-unit.sh: -j wants a count" >&2; exit 2 ;;
 B=$1
 shift
 top=$(cd "$(dirname "$0")/.." && pwd)
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-unit.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+. "$top/tests/lib.sh"
+test_tmp unit
 . "$top/tests/data.sh"
 erkit_data "$tmp" || exit 1
 bname=$(basename "$B")
@@ -24,6 +23,7 @@ echo "unit tests ($bname): $# programs, $jobs at a time"
 # its exit status in NAME.st
 mkdir "$tmp/claim"
 worker() {
+	shift
 	for t in "$@"; do
 		name=$(basename "$t")
 		mkdir "$tmp/claim/$name" 2>/dev/null || continue
@@ -31,12 +31,7 @@ worker() {
 		echo $? >"$tmp/$name.st"
 	done
 }
-i=1
-while [ $i -le "$jobs" ]; do
-	worker "$@" &
-	i=$((i + 1))
-done
-wait
+test_workers "$jobs" worker "$@"
 
 fail=0 n=0 skipped=
 for t in "$@"; do

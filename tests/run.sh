@@ -54,6 +54,7 @@ while [ $# -gt 0 ]; do
 done
 case $jobs in ''|*[!0-9]*|0) echo "run.sh: -j wants a count" >&2; exit 2 ;; esac
 top=$(cd "$(dirname "$0")/.." && pwd)
+. "$top/tests/lib.sh"
 cases=$top/tests/cases
 if [ "$update" = 1 ]; then
 	if [ $# -gt 0 ] && [ -d "$1/bin" ]; then
@@ -69,14 +70,11 @@ else
 	B=${1:?usage: run.sh [-jN] [-x FILE] BUILDDIR [case ...]; run.sh --update [BUILDDIR] case ...}
 	shift
 fi
-case $B in /*) ;; *) B=$top/$B ;; esac
-PATH=$B/bin:$B/tests:$PATH
-LC_ALL=C
+test_builddir
+test_path
 CASES=$cases
-export PATH LC_ALL CASES
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-cases.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+export CASES
+test_tmp cases
 . "$top/tests/data.sh"
 erkit_data "$tmp" || exit 1
 bname=$(basename "$B")
@@ -231,12 +229,7 @@ worker() {
 	done <"$tmp/list"
 }
 
-i=1
-while [ $i -le "$jobs" ]; do
-	worker $i &
-	i=$((i + 1))
-done
-wait
+test_workers "$jobs" worker
 
 pass=0 fail=0 skipped= updated=
 for r in "$tmp"/res/*; do

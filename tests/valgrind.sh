@@ -7,15 +7,13 @@
 set -u
 B=${1:?usage: valgrind.sh BUILDDIR}
 top=$(cd "$(dirname "$0")/.." && pwd)
-case $B in /*) ;; *) B=$top/$B ;; esac
-LC_ALL=C
-export LC_ALL
+. "$top/tests/lib.sh"
+test_builddir
 if ! command -v valgrind >/dev/null 2>&1; then
 	echo "valgrind: not installed, skipped"
 	exit 0
 fi
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/erkit-valgrind.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT INT TERM
+test_tmp valgrind
 fails=0 runs=0
 
 vg() {	# name input command...: the run must be memcheck-clean

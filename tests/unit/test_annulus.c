@@ -26,6 +26,26 @@
 #define PI	3.14159265358979323846
 #define PIL	3.14159265358979323846264338327950288L
 
+/* a flow rate, positive 4 times in 5, |Q| from 1e-7 to 10^(dec - 7) */
+static double
+rand_Q(int dec)
+{
+	double sign = check_urand() < 0.8 ? 1 : -1;
+
+	return sign * pow(10, -7 + dec * check_urand());
+}
+
+/* a Herschel-Bulkley slit at random (its wall speed U left as it is) */
+static void
+rand_hb_slit(struct hb_slit *s)
+{
+	s->n = 0.2 + 1.8 * check_urand();
+	s->K = 0.01 + 2 * check_urand();
+	s->tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
+	s->h = 0.0005 + 0.0025 * check_urand();
+	s->b = 0.03 + 0.27 * check_urand();
+}
+
 /* ---- quad ---------------------------------------------------------- */
 
 static void
@@ -82,11 +102,7 @@ test_hb_fixed(void)
 	int i, k, bad = 0;
 
 	for (i = 0; i < 20000; i++) {
-		s.n = 0.2 + 1.8 * check_urand();
-		s.K = 0.01 + 2 * check_urand();
-		s.tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
-		s.h = 0.0005 + 0.0025 * check_urand();
-		s.b = 0.03 + 0.27 * check_urand();
+		rand_hb_slit(&s);
 		s.U = 0;
 		Q = pow(10, -7 + 4 * check_urand());
 		if (hb_dpdx(&s, Q, &st) != SLIT_OK) {
@@ -138,8 +154,7 @@ test_hb_bingham(void)
 		b.eta = 0.01 + 2 * check_urand();
 		b.tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
 		b.U = check_urand() < 0.3 ? 0 : check_urand() - 0.5;
-		Q = (check_urand() < 0.8 ? 1 : -1) *
-		    pow(10, -7 + 4 * check_urand());
+		Q = rand_Q(4);
 		if (slit_dpdx(&b, Q, &bs) != SLIT_OK)
 			continue;
 		s.U = b.U;
@@ -180,14 +195,9 @@ test_hb_sliding(void)
 	int i, r, ntype[5] = { 0 }, rt = 0;
 
 	for (i = 0; i < 20000; i++) {
-		s.n = 0.2 + 1.8 * check_urand();
-		s.K = 0.01 + 2 * check_urand();
-		s.tau_y = check_urand() < 0.1 ? 0 : 10000 * check_urand();
-		s.h = 0.0005 + 0.0025 * check_urand();
-		s.b = 0.03 + 0.27 * check_urand();
+		rand_hb_slit(&s);
 		s.U = check_urand() < 0.3 ? 0 : check_urand() - 0.5;
-		Q = (check_urand() < 0.8 ? 1 : -1) *
-		    pow(10, -7 + 4 * check_urand());
+		Q = rand_Q(4);
 		r = hb_dpdx(&s, Q, &st);
 		CHECK(r == SLIT_OK);
 		if (r != SLIT_OK)
@@ -265,8 +275,7 @@ test_newtonian(void)
 		a.n = 1;
 		a.tau_y = 0;
 		a.U = check_urand() < 0.5 ? 0 : check_urand() - 0.5;
-		Q = (check_urand() < 0.8 ? 1 : -1) *
-		    pow(10, -7 + 4 * check_urand());
+		Q = rand_Q(4);
 		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 		CHECK(st.type == SLIT_NO_PLUG);
 		Qc = q_newton(st.dpdx, a.K, a.ri, a.ro, a.U);
@@ -497,8 +506,7 @@ test_independent(void)
 		a.tau_y = check_urand() < 0.15 ? 0 : 5000 * check_urand();
 		a.U = check_urand() < 0.3 ? 0 : (check_urand() - 0.5) *
 		    (check_urand() < 0.5 ? 0.02 : 0.4);
-		Q = (check_urand() < 0.8 ? 1 : -1) *
-		    pow(10, -7 + 4 * check_urand());
+		Q = rand_Q(4);
 		r = annulus_dpdx(&a, Q, &st);
 		CHECK(r == SLIT_OK);
 		if (r != SLIT_OK)
@@ -563,6 +571,21 @@ fits(struct annulus *w, double Q, double dpdx)
 	    1) <= 1e-6;
 }
 
+/* an inverse's answer x for the true value want: within 1e-6 of it, or
+ * not unique (only with a sliding wall, U != 0), counted in *nmult */
+static void
+check_solved(int r, double x, double want, const char *what, double U,
+    int *nmult)
+{
+	if (r == SLIT_OK)
+		CHECK_MSG(fabs(x / want - 1) < 1e-6, "%s %g for %g", what, x,
+		    want);
+	else {
+		CHECK(r == SLIT_ENOTUNIQUE && U != 0);
+		(*nmult)++;
+	}
+}
+
 static void
 test_roundtrips(void)
 {
@@ -578,8 +601,7 @@ test_roundtrips(void)
 		a.n = i % 3 == 0 ? 1 : 0.3 + 1.5 * check_urand();
 		a.tau_y = check_urand() < 0.1 ? 0 : 5000 * check_urand();
 		a.U = check_urand() < 0.4 ? 0 : (check_urand() - 0.5) * 0.05;
-		Q = (check_urand() < 0.8 ? 1 : -1) *
-		    pow(10, -7 + 3 * check_urand());
+		Q = rand_Q(3);
 		CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 		CHECK(annulus_solve_Q(&a, st.dpdx, &x, &st2) == SLIT_OK);
 		d = fabs(x - Q) / (fabs(Q) + PI * (a.ro - a.ri) * (a.ro +
@@ -591,26 +613,14 @@ test_roundtrips(void)
 		if (a.tau_y > 100) {
 			w = a;
 			r = annulus_solve_tau_y(&w, Q, st.dpdx, &x, &st2);
-			if (r == SLIT_OK)
-				CHECK_MSG(fabs(x / a.tau_y - 1) < 1e-6, "tau_y "
-				    "%g for %g", x, a.tau_y);
-			else {
-				CHECK(r == SLIT_ENOTUNIQUE && a.U != 0);
-				nmult++;
-			}
+			check_solved(r, x, a.tau_y, "tau_y", a.U, &nmult);
 			w.tau_y = x;
 			CHECK(fits(&w, Q, st.dpdx));
 			nt++;
 		}
 		w = a;
 		r = annulus_solve_K(&w, Q, st.dpdx, &x, &st2);
-		if (r == SLIT_OK)
-			CHECK_MSG(fabs(x / a.K - 1) < 1e-6, "K %g for %g", x,
-			    a.K);
-		else {
-			CHECK(r == SLIT_ENOTUNIQUE && a.U != 0);
-			nmult++;
-		}
+		check_solved(r, x, a.K, "K", a.U, &nmult);
 		w.K = x;
 		CHECK(fits(&w, Q, st.dpdx));
 		nk++;

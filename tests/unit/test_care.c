@@ -13,6 +13,8 @@
 #include "control.h"
 #include "structure.h"
 
+#include "dyke1996.h"
+
 static void
 test_expm(void)
 {
@@ -119,12 +121,7 @@ dyke(void)
 		st.M[i * 3 + i] = 98.3;
 	memcpy(st.K, K, sizeof(K));
 	memcpy(st.C, C, sizeof(C));
-	memset(&dmp, 0, sizeof(dmp));
-	dmp.kind = SD_HYS;
-	dmp.story = 1;
-	hys_dyke1996(&dmp.hys);
-	dmp.vmax = 2.25;
-	dmp.eta = 190;
+	dyke1996_damper(&dmp);
 }
 
 static void

@@ -67,6 +67,18 @@ test_lag(void)
 	}
 }
 
+/* the offset f0 and the evolution of z: A, beta, gamma, n (field-free) */
+static void
+set_z(struct hys_model *m, double f0, double A, double beta, double gamma,
+    double n)
+{
+	m->p[HP_F0][0] = f0;
+	m->p[HP_A][0] = A;
+	m->p[HP_BETA][0] = beta;
+	m->p[HP_GAMMA][0] = gamma;
+	m->p[HP_N][0] = n;
+}
+
 /* A normalised Bouc-Wen model, n = 1: on a stroke where v > 0 and z >= 0,
  * z' = v (A - (gamma + beta) z), so z = A/(gamma+beta) (1 - e^(-(gamma +
  * beta) (x - x0))) whatever the speed. */
@@ -84,11 +96,7 @@ test_bouc_wen_closed_form(void)
 	m.p[HP_ALPHA][0] = 800;
 	m.p[HP_C0][0] = 1500;
 	m.p[HP_K0][0] = 300;
-	m.p[HP_F0][0] = 5;
-	m.p[HP_A][0] = 400;
-	m.p[HP_BETA][0] = 150;
-	m.p[HP_GAMMA][0] = 250;
-	m.p[HP_N][0] = 1;
+	set_z(&m, 5, 400, 150, 250, 1);
 	m.eta = INFINITY;
 	gb = 400;
 	hys_run_init(&r, &m);
@@ -343,11 +351,7 @@ test_fit_recovers(int kind, unsigned long seed)
 		m.p[HP_K1][0] = 800;
 	} else
 		m.p[HP_K0][0] = 800;
-	m.p[HP_F0][0] = 3;
-	m.p[HP_A][0] = 2500;
-	m.p[HP_BETA][0] = 500;
-	m.p[HP_GAMMA][0] = 2000;
-	m.p[HP_N][0] = 2;
+	set_z(&m, 3, 2500, 500, 2000, 2);
 	make_records(&m, &n, &t, &x, &v, &u, &f, 10, seed);
 	d.n = n;
 	d.t = t;

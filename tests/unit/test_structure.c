@@ -14,6 +14,8 @@
 #include "check.h"
 #include "structure.h"
 
+#include "dyke1996.h"
+
 #define PI 3.14159265358979323846
 
 static struct structure sdof;
@@ -374,12 +376,7 @@ test_energy(void)
 	double res, scale = 0;
 
 	CHECK(st_shear(&s, 3, m, k, c) == ST_OK);
-	memset(&d, 0, sizeof(d));
-	d.kind = SD_HYS;
-	d.story = 1;
-	hys_dyke1996(&d.hys);
-	d.vmax = 2.25;
-	d.eta = 190;
+	dyke1996_damper(&d);
 	record(t, ag, 400, 0.005);
 	CHECK(st_sim_init(&sim, &s, &d, 1, 0, 1, 0, NULL, NULL) == ST_OK);
 	st_sim_start(&sim, t[0], ag[0]);
