@@ -85,32 +85,37 @@ header() {
 	for line; do printf '# %s\n' "$line"; done >"$hfile"
 }
 
+# device FILE WHAT GENERATE DEVICE K S: a synthetic test of a device at the
+# field $E: the motion from erdamp --generate GENERATE (its options), the
+# force from erdamp DEVICE (its options), then the pre-yield element K
+# (N/m) and the noise S (N) seeded by $seed, which moves on; the header
+# says all of it.
+device() {
+	header "$1" "Synthetic test of the $2." \
+		"Made by scripts/make-data.sh: erdamp --generate $3," \
+		"force from erdamp $4," \
+		"pre-yield stiffness K = $5 N/m, Gaussian force noise $6 N (seed $seed)."
+	erdamp --generate $3 --field "$E" | erdamp $4 | preyield $5 $6 $seed >>"$1"
+	seed=$((seed + 1))
+}
+
 # The small device: one plunger (N = 1) of 12.7 mm, l = 50 mm, b = 150 mm,
 # tau_y = 73.9 E^1.27 Pa, eta = 0.35 Pa s (PHYSICS.md section 3).
 SMALL='--plates 1 --thick 12.7e-3 --l 0.05 --b 0.15 --eta 0.35 --alpha 73.9 --beta 1.27'
 seed=11
 for hE in 0.96:0 0.96:1.25 0.96:2.5 2.38:0 2.38:1.67 2.38:3.34; do
 	h=${hE%:*} E=${hE#*:}
-	f=$dir/small-h$h-E$E-sine.csv
-	header "$f" "Synthetic test of the small ER device of Gavin (1994): h = $h mm, E = $E kV/mm." \
-		"Made by scripts/make-data.sh: erdamp --generate sine --period 1.2 --amp 0.01 --duration 12 --rate 100," \
-		"force from erdamp $SMALL --hi ${h}e-3," \
-		"pre-yield stiffness K = 1.5e5 N/m, Gaussian force noise 1 N (seed $seed)."
-	erdamp --generate sine --period 1.2 --amp 0.01 --duration 12 --rate 100 --field "$E" |
-	erdamp $SMALL --hi "${h}e-3" | preyield 1.5e5 1 $seed >>"$f"
-	seed=$((seed + 1))
+	device "$dir/small-h$h-E$E-sine.csv" \
+		"small ER device of Gavin (1994): h = $h mm, E = $E kV/mm" \
+		"sine --period 1.2 --amp 0.01 --duration 12 --rate 100" \
+		"$SMALL --hi ${h}e-3" 1.5e5 1
 done
 for hE in 0.96:2.5 2.38:3.34; do
 	h=${hE%:*} E=${hE#*:}
-	f=$dir/small-h$h-E$E-random.csv
-	header "$f" "Synthetic test of the small ER device of Gavin (1994): h = $h mm, E = $E kV/mm, irregular motion." \
-		"Made by scripts/make-data.sh: erdamp --generate random --amp 0.008 --fmax 1.5 --duration 12 --rate 100 --seed $seed," \
-		"force from erdamp $SMALL --hi ${h}e-3," \
-		"pre-yield stiffness K = 1.5e5 N/m, Gaussian force noise 1 N (seed $seed)."
-	erdamp --generate random --amp 0.008 --fmax 1.5 --duration 12 --rate 100 \
-		--seed $seed --field "$E" |
-	erdamp $SMALL --hi "${h}e-3" | preyield 1.5e5 1 $seed >>"$f"
-	seed=$((seed + 1))
+	device "$dir/small-h$h-E$E-random.csv" \
+		"small ER device of Gavin (1994): h = $h mm, E = $E kV/mm, irregular motion" \
+		"random --amp 0.008 --fmax 1.5 --duration 12 --rate 100 --seed $seed" \
+		"$SMALL --hi ${h}e-3" 1.5e5 1
 done
 
 # The large device: 9 plates of 4.76 mm, 356 by 254 mm, gaps 0.78 mm inside
@@ -118,23 +123,14 @@ done
 # its measured loops imply; PHYSICS.md section 3).
 LARGE='--plates 9 --thick 4.76e-3 --l 0.356 --b 0.254 --hi 0.78e-3 --ho 1.17e-3 --eta 0.01 --alpha 15.5 --beta 1.86'
 for E in 0 0.6 1.3 1.9 2.5 3.2; do
-	f=$dir/large-E$E-sine.csv
-	header "$f" "Synthetic test of the large ER device of Gavin (1994): E = $E kV/mm." \
-		"Made by scripts/make-data.sh: erdamp --generate sine --period 4.1 --amp 0.08 --duration 41 --rate 50," \
-		"force from erdamp $LARGE," \
-		"pre-yield stiffness K = 1.5e6 N/m, Gaussian force noise 10 N (seed $seed)."
-	erdamp --generate sine --period 4.1 --amp 0.08 --duration 41 --rate 50 --field "$E" |
-	erdamp $LARGE | preyield 1.5e6 10 $seed >>"$f"
-	seed=$((seed + 1))
-	f=$dir/large-E$E-random.csv
-	header "$f" "Synthetic test of the large ER device of Gavin (1994): E = $E kV/mm, irregular motion." \
-		"Made by scripts/make-data.sh: erdamp --generate random --amp 0.05 --fmax 0.5 --duration 40 --rate 25 --seed $seed," \
-		"force from erdamp $LARGE," \
-		"pre-yield stiffness K = 1.5e6 N/m, Gaussian force noise 10 N (seed $seed)."
-	erdamp --generate random --amp 0.05 --fmax 0.5 --duration 40 --rate 25 \
-		--seed $seed --field "$E" |
-	erdamp $LARGE | preyield 1.5e6 10 $seed >>"$f"
-	seed=$((seed + 1))
+	device "$dir/large-E$E-sine.csv" \
+		"large ER device of Gavin (1994): E = $E kV/mm" \
+		"sine --period 4.1 --amp 0.08 --duration 41 --rate 50" \
+		"$LARGE" 1.5e6 10
+	device "$dir/large-E$E-random.csv" \
+		"large ER device of Gavin (1994): E = $E kV/mm, irregular motion" \
+		"random --amp 0.05 --fmax 0.5 --duration 40 --rate 25 --seed $seed" \
+		"$LARGE" 1.5e6 10
 done
 
 # Rheometer flow curves of the small device's fluid (Figure 6.2): 26 shear

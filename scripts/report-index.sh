@@ -22,6 +22,13 @@ csv2md() { awk -F, 'NR == 1 { s = "|"; t = "|"; for (i = 1; i <= NF; i++) { s = 
 csv2html() { esc <"$1" | awk -F, 'BEGIN { print "<table>" }
 	{ c = NR == 1 ? "th" : "td"; s = "<tr>"; for (i = 1; i <= NF; i++) s = s "<" c ">" $i "</" c ">"
 	  print s "</tr>" } END { print "</table>" }'; }
+# links FIG SVG TABLE: after a caption, the figure's SVG (printf format
+# SVG of the figure's name) and its tables (TABLE of each name, twice)
+links() {
+	[ $figures = yes ] && printf "$2" "$1"
+	printf ' Table:'
+	for t in $(tables "$1"); do printf "$3" "$t" "$t"; done
+}
 
 md=$R/index.md.tmp html=$R/index.html.tmp
 trap 'rm -f "$md" "$html"' EXIT INT TERM
@@ -42,9 +49,7 @@ stamp="erkit $(sed -n 's/^VERSION *= *//p' "$S/../Makefile" 2>/dev/null | head -
 		echo
 		[ $figures = yes ] && echo "![$f]($f.png)" && echo
 		printf '%s' "$(caption "$f")"
-		[ $figures = yes ] && printf ' [SVG](%s.svg).' "$f"
-		printf ' Table:'
-		for t in $(tables "$f"); do printf ' [%s](data/%s)' "$t" "$t"; done
+		links "$f" ' [SVG](%s.svg).' ' [%s](data/%s)'
 		printf '\n\n'
 	done
 	echo "## Model errors"
@@ -81,9 +86,7 @@ HEAD
 			echo '">'
 		fi
 		printf '<figcaption><strong>%s.</strong> %s' "$f" "$(caption "$f" | esc)"
-		[ $figures = yes ] && printf ' <a href="%s.svg">SVG</a>.' "$f"
-		printf ' Table:'
-		for t in $(tables "$f"); do printf ' <a href="data/%s">%s</a>' "$t" "$t"; done
+		links "$f" ' <a href="%s.svg">SVG</a>.' ' <a href="data/%s">%s</a>'
 		echo "</figcaption></figure>"
 	done
 	echo "<h2>Model errors</h2>"
