@@ -13,6 +13,7 @@ static double	rosen(const double *, void *);
 static double	scaled(const double *, void *);
 static double	bowl(const double *, void *);
 static double	nan_left(const double *, void *);
+static void	check_min(int, const double *, double, double, double);
 static void	test_rosenbrock(void);
 static void	test_scaled(void);
 static void	test_bounds(void);
@@ -60,6 +61,15 @@ nan_left(const double *x, void *ctx)
 	return (x[0] - 0.5) * (x[0] - 0.5) + x[1] * x[1];
 }
 
+/* simplex_min ended with SIMPLEX_OK at (x0, x1), each within tol */
+static void
+check_min(int r, const double *x, double x0, double x1, double tol)
+{
+	CHECK(r == SIMPLEX_OK);
+	CHECK_NEAR(x[0], x0, tol);
+	CHECK_NEAR(x[1], x1, tol);
+}
+
 static void
 test_rosenbrock(void)
 {
@@ -70,9 +80,7 @@ test_rosenbrock(void)
 	int r;
 
 	r = simplex_min(rosen, &n, 2, x, NULL, &res);
-	CHECK(r == SIMPLEX_OK);
-	CHECK_NEAR(x[0], 1, 1e-7);
-	CHECK_NEAR(x[1], 1, 1e-7);
+	check_min(r, x, 1, 1, 1e-7);
 	CHECK(res.f < 1e-14);
 	CHECK(res.neval < 1000);
 	CHECK(res.restarts >= 1);	/* the restart confirmed the minimum */
@@ -127,9 +135,7 @@ test_bounds(void)
 	o.lo = lo;
 	o.hi = hi;
 	r = simplex_min(bowl, NULL, 2, x, &o, &res);
-	CHECK(r == SIMPLEX_OK);
-	CHECK_NEAR(x[0], 1, 1e-9);
-	CHECK_NEAR(x[1], 0, 1e-9);
+	check_min(r, x, 1, 0, 1e-9);
 	CHECK_NEAR(res.f, 2, 1e-12);
 	/* a start outside the box is moved into it first */
 	x[0] = 7;
@@ -146,9 +152,7 @@ test_bounds(void)
 	CHECK_NEAR(x[1], -1, 1e-9);
 	/* NaN is +infinity: the method stays out of the undefined half */
 	r = simplex_min(nan_left, NULL, 2, z, NULL, &res);
-	CHECK(r == SIMPLEX_OK);
-	CHECK_NEAR(z[0], 0.5, 1e-9);
-	CHECK_NEAR(z[1], 0, 1e-9);
+	check_min(r, z, 0.5, 0, 1e-9);
 }
 
 static void

@@ -52,6 +52,9 @@ static void	check_record(const struct rec *, int);
 static void	test_records(void);
 static void	test_extremes(void);
 static void	test_special(void);
+static int	q_falls(struct slit *, double *, double (*)(int));
+static double	eta_k(int);
+static double	tau_y_k(int);
 static void	test_inverses(void);
 static void	test_approx_table(void);
 static void	test_misc(void);
@@ -827,14 +830,45 @@ test_special(void)
 	check_profile(&sl, Q, &st, 200000);
 }
 
+/* Q at p' = 3e6 never rises as *q, a field of *w, takes the values
+ * value(k), k = 0 .. 60 */
+static int
+q_falls(struct slit *w, double *q, double (*value)(int))
+{
+	struct slit_state st;
+	double Q, prev = INFINITY;
+	int k, ok = 1;
+
+	for (k = 0; k <= 60; k++) {
+		*q = value(k);
+		slit_state_at(w, 3e6, &st, &Q);
+		if (!(Q <= prev))
+			ok = 0;
+		prev = Q;
+	}
+	return ok;
+}
+
+static double
+eta_k(int k)
+{
+	return pow(10, -4 + 8.0 * k / 60);
+}
+
+static double
+tau_y_k(int k)
+{
+	return 2e3 * k;
+}
+
 static void
 test_inverses(void)
 {
 	struct slit_state st, si;
 	struct rec r;
 	struct slit w;
-	double Q, x, pN, T, Ts, QQ, prev;
-	int k, e, n0 = 0, n1 = 0, ok;
+	double Q, x, pN, T, Ts;
+	int k, e, n0 = 0, n1 = 0;
 
 	for (k = 0; k < 10000; k++) {
 		r = random_rec();
@@ -936,24 +970,10 @@ test_inverses(void)
 	CHECK_REL(st.dpdx, 3e6, 1e-13);
 	/* Q(eta) at fixed p' falls (what the bracket search relies on) */
 	w.U = 0.3;
-	for (k = 0, ok = 1, prev = INFINITY; k <= 60; k++) {
-		w.eta = pow(10, -4 + 8.0 * k / 60);
-		slit_state_at(&w, 3e6, &st, &QQ);
-		if (!(QQ <= prev))
-			ok = 0;
-		prev = QQ;
-	}
-	CHECK(ok);
+	CHECK(q_falls(&w, &w.eta, eta_k));
 	/* ... and Q(tau_y) too */
 	w.eta = 0.2;
-	for (k = 0, ok = 1, prev = INFINITY; k <= 60; k++) {
-		w.tau_y = 2e3 * k;
-		slit_state_at(&w, 3e6, &st, &QQ);
-		if (!(QQ <= prev))
-			ok = 0;
-		prev = QQ;
-	}
-	CHECK(ok);
+	CHECK(q_falls(&w, &w.tau_y, tau_y_k));
 	/* T from P at U = 0 is (B.22) */
 	w.U = 0;
 	w.tau_y = 0;
