@@ -12,8 +12,9 @@
 #                   runs FUNCTION I ARG ... for I = 1 .. N at once and
 #                   waits for them all; each takes the jobs no other has
 #                   claimed (mkdir "$tmp/claim/KEY" succeeds for one only)
-#   hand_model FILE the hand-written erfit model f(x, v) = 1.5 - 2 T1(x)
-#                   + 0.25 T2(x) T1(v - 1), x in [-1, 1], v in [0, 2]
+#   hand_model FILE a copy of tests/cases/hand.model, the hand-written
+#                   erfit model f(x, v) = 1.5 - 2 T1(x) + 0.25 T2(x) T1(v'),
+#                   x in [-1, 1], v in [0, 2], v' = v - 1
 LC_ALL=C
 export LC_ALL
 
@@ -44,20 +45,5 @@ test_workers() {
 }
 
 hand_model() {
-	cat >"$1" <<'EOF'
-# erfit model 1
-# target f
-# variables x v
-# absolute -
-# lower -1 0
-# upper 1 2
-# degree 2 1
-# method lsq
-0 0 1.5
-0 1 0
-1 0 -2
-1 1 0
-2 0 0
-2 1 0.25
-EOF
+	cp "$top/tests/cases/hand.model" "$1"
 }

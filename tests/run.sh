@@ -11,11 +11,14 @@
 # writes before it stops), and has no prefix when it checks results (odd
 # but valid input included).  The directory holds
 #   cmd      a shell script whose first line is a comment saying what the
-#            case checks (the runner refuses a case without one); it runs
+#            case checks (the runner refuses a case without one, and a
+#            first line "#!..." or "#" alone); it runs
 #            in an empty scratch directory (for its temporary files) with
 #            the programs of build directory B first on PATH, stdin from
-#            "input" (or /dev/null), and CASES set to tests/cases, whose
-#            reference-damper.sh it may source (. "$CASES/reference-damper.sh")
+#            "input" (or /dev/null), and CASES set to tests/cases, which
+#            holds what several cases share: the reference damper's
+#            erdamp options, . "$CASES/reference-damper.sh" (sets
+#            DAMPER), and a hand-written erfit model, cp "$CASES/hand.model" .
 #   expout   the exact standard output expected (absent: not compared)
 #   experr   the exact standard error expected (absent: must be empty)
 #   status   the exit status expected (absent: 0)
@@ -24,7 +27,7 @@
 # skipped, and named on one line.
 #
 # Usage: sh tests/run.sh [-jN] [-x FILE] B [CASE ...]
-#        sh tests/run.sh --update [B] CASE ...
+#        sh tests/run.sh --update [B] [CASE ...]
 #   CASE is PROG/NAME (erflow/bad-h), PROG alone (all of its cases), or a
 #        case's directory; none: every case.
 #   -jN  run N cases at a time (default 1; make check uses -j2).  The
@@ -34,7 +37,7 @@
 #   -x FILE  leave out the cases FILE names (PROG/NAME, one a line, #
 #        comments), and name them on one line (make check's sanitizer
 #        pass leaves the slowest to make check-all).
-#   --update  run the cases named (B: obj unless given) and write what
+#   --update  run the cases (B: obj unless given) and write what
 #        the programs now do as their expected output: expout (where the
 #        case has one, or has no expected file yet), experr (removed when
 #        standard error is empty) and status (removed when 0, or left at
@@ -62,12 +65,8 @@ if [ "$update" = 1 ]; then
 	else
 		B=obj
 	fi
-	if [ $# -eq 0 ]; then
-		echo "run.sh: --update wants the cases to rewrite (PROG/NAME or PROG)" >&2
-		exit 2
-	fi
 else
-	B=${1:?usage: run.sh [-jN] [-x FILE] BUILDDIR [case ...]; run.sh --update [BUILDDIR] case ...}
+	B=${1:?usage: run.sh [-jN] [-x FILE] BUILDDIR [case ...]; run.sh --update [BUILDDIR] [case ...]}
 	shift
 fi
 test_builddir
@@ -115,7 +114,7 @@ while read -r d; do
 	fi
 	case $name in */*/*|*/) echo "run.sh: tests/cases/$name: a case is tests/cases/PROG/NAME" >&2
 		bad=1; continue ;; esac
-	if ! head -n 1 "$d/cmd" | grep -q '^#'; then
+	if ! head -n 1 "$d/cmd" | grep -q '^#[ 	]*[^ 	!]'; then
 		echo "run.sh: tests/cases/$name/cmd: the first line must be a comment saying what the case checks" >&2
 		bad=1
 		continue
