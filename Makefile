@@ -86,23 +86,7 @@ check:
 	@echo "== check 1/6: build the programs and tests (obj), and the sanitizer build (obj-san)"
 	@$(MAKE) -s $(MAKEJ) all build-tests B=obj
 	@$(MAKE) -s $(MAKEJ) build-tests B=obj-san OPT='$(SANOPT)' CC='$(SANCC)'
-	@echo "== check 2/6: unit tests and cases (obj)"
-	@$(MAKE) -s run-tests B=obj
-	@echo "== check 3/6: the same under AddressSanitizer and UBSan (obj-san)"
-	@$(MAKE) -s run-tests B=obj-san OPT='$(SANOPT)' CC='$(SANCC)' \
-		CASEFLAGS='-x tests/sanitizer-slow'
-	@echo "== check 4/6: man pages: lint, options against --help, no project paths"
-	@sh tests/lint-man.sh
-	@sh tests/man-options.sh obj
-	@sh tests/man-paths.sh
-	@echo "== check 5/6: the examples of the README and the man pages (obj)"
-	@sh tests/examples.sh -j$(JOBS) obj
-	@echo "== check 6/6: properties, memory (rss, valgrind), figures"
-	@sh tests/property.sh obj
-	@sh tests/property.sh obj-san 4
-	@sh tests/rss.sh obj
-	@sh tests/valgrind.sh obj
-	@sh scripts/check-figures.sh obj/bin
+	@MAKE='$(MAKE)' SANOPT='$(SANOPT)' SANCC='$(SANCC)' sh tests/check.sh $(JOBS)
 
 # check, then the slow extras: the cases of tests/sanitizer-slow under the
 # sanitizers, the README's slow blocks (make report), more property rounds
