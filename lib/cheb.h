@@ -17,6 +17,13 @@
  *	    (threads; bounds from the data or given);
  *	cheb_sums_write / cheb_sums_read / cheb_sums_add: partial files;
  *	cheb_fit (a model) or cheb_cv (a cross-validation row) from the sums.
+ *
+ * The code, a concern a file (chebint.h: what they share):
+ *	cheb.c		the basis, the model and its evaluation
+ *	chebfile.c	the model and partial files, written and read
+ *	chebsums.c	the sums: setup, one record in, the sum of two
+ *	chebsolve.c	from the sums to coefficients and errors
+ *	chebacc.c	the accumulator, the one user of threads (-lpthread)
  */
 #ifndef ERKIT_CHEB_H
 #define ERKIT_CHEB_H

@@ -1,25 +1,11 @@
 /* Lagged variables of the Chebyshev models: see lagvar.h. */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "lagvar.h"
 #include "num.h"
-
-static int	fail(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static int
-fail(char *err, size_t esz, const char *fmt, ...)
-{
-	va_list ap;
-
-	va_start(ap, fmt);
-	vsnprintf(err, esz, fmt, ap);
-	va_end(ap);
-	return -1;
-}
+#include "util.h"
 
 int
 lagvar_parse(const char *name, int allow_cv, struct lagvar *lv, char *err,
@@ -35,20 +21,20 @@ lagvar_parse(const char *name, int allow_cv, struct lagvar *lv, char *err,
 	n = strcspn(col, " \t\r\n(),=#");
 	comma = col + n;
 	if (n == 0 || *comma != ',')
-		return fail(err, esz, "%s: expected lag(COLUMN,RATE), the "
+		return errf(err, esz, "%s: expected lag(COLUMN,RATE), the "
 		    "column a name", name);
 	if (n >= LAGVAR_NAMESZ)
-		return fail(err, esz, "%s: the column's name is too long",
+		return errf(err, esz, "%s: the column's name is too long",
 		    name);
 	rate = comma + 1;
 	if ((close = strchr(rate, ')')) == NULL || close[1] != '\0')
-		return fail(err, esz, "%s: expected lag(COLUMN,RATE) with "
+		return errf(err, esz, "%s: expected lag(COLUMN,RATE) with "
 		    "nothing after the ')'", name);
 	if (allow_cv && close - rate == 2 && strncmp(rate, "cv", 2) == 0)
 		x = LAGVAR_CV;
 	else if (num_parse(rate, (size_t)(close - rate), &x) != NUM_OK ||
 	    !isfinite(x) || !(x > 0))
-		return fail(err, esz, "%s: the rate must be a number > 0 "
+		return errf(err, esz, "%s: the rate must be a number > 0 "
 		    "(1/s)%s, not '%.*s'", name, allow_cv ? " or cv" : "",
 		    (int)(close - rate), rate);
 	memcpy(lv->col, col, n);

@@ -7,11 +7,21 @@
 #include "progress.h"
 #include "util.h"
 
+static void	vwarnx(const char *, va_list);
 static int	lower(int);
 static int	near_rank(const char *, size_t, const char *);
 
 const char *progname = "erkit";
 void (*die_hook)(void);
+
+static void
+vwarnx(const char *fmt, va_list ap)
+{
+	progress_clear();
+	fprintf(stderr, "%s: ", progname);
+	vfprintf(stderr, fmt, ap);
+	fputc('\n', stderr);
+}
 
 void
 die(const char *fmt, ...)
@@ -22,12 +32,9 @@ die(const char *fmt, ...)
 	die_hook = NULL;	/* a failing hook must not loop */
 	if (hook)
 		hook();
-	progress_clear();
-	fprintf(stderr, "%s: ", progname);
 	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
+	vwarnx(fmt, ap);
 	va_end(ap);
-	fputc('\n', stderr);
 	exit(1);
 }
 
@@ -36,12 +43,20 @@ warnx(const char *fmt, ...)
 {
 	va_list ap;
 
-	progress_clear();
-	fprintf(stderr, "%s: ", progname);
 	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
+	vwarnx(fmt, ap);
 	va_end(ap);
-	fputc('\n', stderr);
+}
+
+int
+errf(char *err, size_t size, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(err, size, fmt, ap);
+	va_end(ap);
+	return -1;
 }
 
 void *

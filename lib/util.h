@@ -1,6 +1,7 @@
 /*
  * Small things every program needs: the program's name for messages,
- * fatal errors, allocation that cannot fail quietly.
+ * fatal errors, error messages into a buffer, allocation that cannot
+ * fail quietly.
  */
 #ifndef ERKIT_UTIL_H
 #define ERKIT_UTIL_H
@@ -13,6 +14,10 @@ extern void (*die_hook)(void);
 
 void	die(const char *, ...) __attribute__((noreturn, format(printf, 1, 2)));
 void	warnx(const char *, ...) __attribute__((format(printf, 1, 2)));
+/* the message into err[0..size) (as snprintf), for functions that say
+   why they failed; returns -1, their failure */
+int	errf(char *err, size_t size, const char *fmt, ...)
+	    __attribute__((format(printf, 3, 4)));
 void	*xmalloc(size_t);
 void	*xrealloc(void *, size_t);
 char	*xstrdup(const char *);
