@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,8 +37,6 @@ static int	lerr(char *, size_t, const struct lines *, const char *, ...)
 		    __attribute__((format(printf, 4, 5)));
 static int	parse_num(const char *, double *);
 static int	parse_int(const char *, int, int, int *);
-static double	*number_key(struct cheb_model *, const char *);
-static unsigned	key_bit(const char *);
 static int	header_line(struct lines *, struct cheb_model *, unsigned *,
 		    char *, size_t);
 static int	header_done(const struct lines *, const struct cheb_model *,
@@ -226,28 +225,58 @@ parse_int(const char *s, int lo, int hi, int *v)
 	return 0;
 }
 
-/* where a header key of one number goes, or NULL */
-static double *
-number_key(struct cheb_model *m, const char *key)
-{
-	if (strcmp(key, "records") == 0)
-		return &m->nrec;
-	if (strcmp(key, "clamped") == 0)
-		return &m->nclamped;
-	if (strcmp(key, "e") == 0)
-		return &m->e;
-	if (strcmp(key, "cond") == 0)
-		return &m->cond;
-	if (strcmp(key, "ridge") == 0)
-		return &m->ridge;
-	return NULL;
-}
-
 /* header keys seen */
 enum {
 	K_TARGET = 1, K_VARS = 2, K_ABS = 4, K_LOWER = 8, K_UPPER = 16,
 	K_DEGREE = 32, K_METHOD = 64, K_NODES = 128, K_POWER = 256
 };
+
+/* a header key: "# key values" */
+struct hkey {
+	const char *key;
+	unsigned bit;		/* K_*: may be given once; 0: again and again */
+	int pervar;		/* per variable: after the variables */
+	/* its values (n of them, from l->tok[2]) into m; 0, or -1 */
+	int	(*read)(const struct lines *l, int n, const struct hkey *,
+		    struct cheb_model *m, char *err, size_t esz);
+	size_t off;		/* where in m (h_number, h_bounds, h_counts) */
+	int min, max;		/* h_counts: the range of a value */
+};
+
+#define H_ARGS	const struct lines *, int, const struct hkey *, \
+		    struct cheb_model *, char *, size_t
+static int	h_target(H_ARGS);
+static int	h_variables(H_ARGS);
+static int	h_absolute(H_ARGS);
+static int	h_bounds(H_ARGS);
+static int	h_counts(H_ARGS);
+static int	h_method(H_ARGS);
+static int	h_power(H_ARGS);
+static int	h_range(H_ARGS);
+static int	h_number(H_ARGS);
+static int	h_derived(H_ARGS);
+#undef H_ARGS
+
+#define OFF(f)	offsetof(struct cheb_model, f)
+static const struct hkey hkeys[] = {
+	{ "target", K_TARGET, 0, h_target, 0, 0, 0 },
+	{ "variables", K_VARS, 0, h_variables, 0, 0, 0 },
+	{ "absolute", K_ABS, 1, h_absolute, 0, 0, 0 },
+	{ "lower", K_LOWER, 1, h_bounds, OFF(lo), 0, 0 },
+	{ "upper", K_UPPER, 1, h_bounds, OFF(hi), 0, 0 },
+	{ "degree", K_DEGREE, 1, h_counts, OFF(deg), 0, CHEB_MAXDEG },
+	{ "nodes", K_NODES, 1, h_counts, OFF(nodes), 1, CHEB_MAXNODES },
+	{ "method", K_METHOD, 0, h_method, 0, 0, 0 },
+	{ "power", K_POWER, 0, h_power, 0, 0, 0 },
+	{ "target_range", 0, 0, h_range, 0, 0, 0 },
+	{ "records", 0, 0, h_number, OFF(nrec), 0, 0 },
+	{ "clamped", 0, 0, h_number, OFF(nclamped), 0, 0 },
+	{ "e", 0, 0, h_number, OFF(e), 0, 0 },
+	{ "cond", 0, 0, h_number, OFF(cond), 0, 0 },
+	{ "ridge", 0, 0, h_number, OFF(ridge), 0, 0 },
+	{ "derived", 0, 0, h_derived, 0, 0, 0 },
+};
+#undef OFF
 
 /*
  * One "# key values" line into m.  Unknown keys are ignored (comments);
@@ -257,151 +286,190 @@ static int
 header_line(struct lines *l, struct cheb_model *m, unsigned *seen,
     char *err, size_t esz)
 {
-	const char *key;
-	int d, n = l->ntok - 2, i, j;
-	unsigned bit;
-	double x, *xp;
-	struct lagvar lv;
-	char why[160];
+	const struct hkey *k;
+	size_t i;
 
 	if (l->ntok < 2)
 		return 0;
-	key = l->tok[1];
-	if ((bit = key_bit(key)) != 0 && (*seen & bit))
-		return lerr(err, esz, l, "'# %s' given twice", key);
-	if (strcmp(key, "target") == 0) {
-		if (n != 1 || strlen(l->tok[2]) >= CHEB_NAMESZ)
-			return lerr(err, esz, l, "target: expected one name");
-		strcpy(m->target, l->tok[2]);
-		*seen |= K_TARGET;
-	} else if (strcmp(key, "variables") == 0) {
-		if (n < 1 || n > CHEB_MAXVAR)
-			return lerr(err, esz, l, "variables: expected 1 to %d "
-			    "names", CHEB_MAXVAR);
-		for (d = 0; d < n; d++) {
-			if (strlen(l->tok[2 + d]) >= CHEB_NAMESZ)
-				return lerr(err, esz, l, "variables: name too "
-				    "long");
-			if (strcmp(l->tok[2 + d], "-") == 0)
-				return lerr(err, esz, l, "variables: '-' is "
-				    "not a name (it means none)");
-			if (lagvar_parse(l->tok[2 + d], 0, &lv, why,
-			    sizeof(why)) < 0)
-				return lerr(err, esz, l, "variables: %s", why);
-			for (j = 0; j < d; j++)
-				if (strcmp(l->tok[2 + d], m->name[j]) == 0)
-					return lerr(err, esz, l, "variables: %s "
-					    "twice", m->name[j]);
-			strcpy(m->name[d], l->tok[2 + d]);
-		}
-		m->nvar = n;
-		*seen |= K_VARS;
-	} else if (strcmp(key, "target_range") == 0) {
-		if (n != 2 || parse_num(l->tok[2], &m->tlo) ||
-		    parse_num(l->tok[3], &m->thi))
-			return lerr(err, esz, l, "target_range: expected two "
-			    "numbers");
-	} else if (strcmp(key, "method") == 0) {
-		if (n == 1 && strcmp(l->tok[2], "lsq") == 0)
-			m->method = CHEB_LSQ;
-		else if (n == 1 && strcmp(l->tok[2], "shepard") == 0)
-			m->method = CHEB_SHEPARD;
-		else
-			return lerr(err, esz, l, "method: lsq or shepard");
-		*seen |= K_METHOD;
-	} else if (strcmp(key, "power") == 0) {
-		if (n != 1 || parse_int(l->tok[2], 2, CHEB_MAXPOWER, &m->power)
-		    || m->power % 2)
-			return lerr(err, esz, l, "power: an even number from 2 "
-			    "to %d", CHEB_MAXPOWER);
-		*seen |= K_POWER;
-	} else if ((xp = number_key(m, key)) != NULL) {
-		if (n != 1 || parse_num(l->tok[2], &x))
-			return lerr(err, esz, l, "%s: expected a number", key);
-		*xp = x;
-	} else if (strcmp(key, "derived") == 0) {
-		if (n != 4 || strlen(l->tok[2]) >= CHEB_NAMESZ ||
-		    strlen(l->tok[3]) >= CHEB_NAMESZ || strlen(l->tok[4]) >=
-		    CHEB_NAMESZ || parse_int(l->tok[5], 1, 1000000,
-		    &m->dwindow))
-			return lerr(err, esz, l, "derived: expected VAR T X "
-			    "WINDOW");
-		strcpy(m->derived, l->tok[2]);
-		strcpy(m->dt, l->tok[3]);
-		strcpy(m->dx, l->tok[4]);
-	} else if (strcmp(key, "absolute") == 0 || strcmp(key, "lower") == 0
-	    || strcmp(key, "upper") == 0 || strcmp(key, "degree") == 0 ||
-	    strcmp(key, "nodes") == 0) {
-		/* per-variable keys: after the variables */
-		if (!(*seen & K_VARS))
-			return lerr(err, esz, l, "%s before the variables",
-			    key);
-		if (strcmp(key, "absolute") == 0) {
-			if (n != 1)
-				return lerr(err, esz, l, "absolute: one name or "
-				    "-");
-			m->absvar = -1;
-			for (d = 0; d < m->nvar; d++)
-				if (strcmp(l->tok[2], m->name[d]) == 0)
-					m->absvar = d;
-			if (m->absvar < 0 && strcmp(l->tok[2], "-") != 0)
-				return lerr(err, esz, l, "absolute: %s is not a "
-				    "variable", l->tok[2]);
-			*seen |= K_ABS;
-			return 0;
-		}
-		if (n != m->nvar)
-			return lerr(err, esz, l, "%s: expected %d values, one "
-			    "per variable", key, m->nvar);
-		for (d = 0; d < n; d++) {
-			const char *s = l->tok[2 + d];
+	for (i = 0; i < sizeof(hkeys) / sizeof(hkeys[0]); i++)
+		if (strcmp(hkeys[i].key, l->tok[1]) == 0)
+			break;
+	if (i == sizeof(hkeys) / sizeof(hkeys[0]))
+		return 0;
+	k = &hkeys[i];
+	if (*seen & k->bit)
+		return lerr(err, esz, l, "'# %s' given twice", k->key);
+	if (k->pervar && !(*seen & K_VARS))
+		return lerr(err, esz, l, "%s before the variables", k->key);
+	if (k->read(l, l->ntok - 2, k, m, err, esz))
+		return -1;
+	*seen |= k->bit;
+	return 0;
+}
 
-			switch (key[0]) {
-			case 'l':
-			case 'u':
-				if (parse_num(s, key[0] == 'l' ? &m->lo[d] :
-				    &m->hi[d]) || !isfinite(key[0] == 'l' ?
-				    m->lo[d] : m->hi[d]))
-					return lerr(err, esz, l, "%s: not a "
-					    "finite number: %s", key, s);
-				break;
-			case 'd':
-				if (parse_int(s, 0, CHEB_MAXDEG, &i))
-					return lerr(err, esz, l, "degree: not "
-					    "an integer from 0 to %d: %s",
-					    CHEB_MAXDEG, s);
-				m->deg[d] = i;
-				break;
-			default:
-				if (parse_int(s, 1, CHEB_MAXNODES, &i))
-					return lerr(err, esz, l, "nodes: not "
-					    "an integer from 1 to %d: %s",
-					    CHEB_MAXNODES, s);
-				m->nodes[d] = i;
-			}
-		}
-		*seen |= key[0] == 'l' ? K_LOWER : key[0] == 'u' ? K_UPPER :
-		    key[0] == 'd' ? K_DEGREE : K_NODES;
+static int
+h_target(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	(void)k;
+	if (n != 1 || strlen(l->tok[2]) >= CHEB_NAMESZ)
+		return lerr(err, esz, l, "target: expected one name");
+	strcpy(m->target, l->tok[2]);
+	return 0;
+}
+
+static int
+h_variables(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	struct lagvar lv;
+	char why[160];
+	int d, j;
+
+	(void)k;
+	if (n < 1 || n > CHEB_MAXVAR)
+		return lerr(err, esz, l, "variables: expected 1 to %d "
+		    "names", CHEB_MAXVAR);
+	for (d = 0; d < n; d++) {
+		if (strlen(l->tok[2 + d]) >= CHEB_NAMESZ)
+			return lerr(err, esz, l, "variables: name too "
+			    "long");
+		if (strcmp(l->tok[2 + d], "-") == 0)
+			return lerr(err, esz, l, "variables: '-' is "
+			    "not a name (it means none)");
+		if (lagvar_parse(l->tok[2 + d], 0, &lv, why,
+		    sizeof(why)) < 0)
+			return lerr(err, esz, l, "variables: %s", why);
+		for (j = 0; j < d; j++)
+			if (strcmp(l->tok[2 + d], m->name[j]) == 0)
+				return lerr(err, esz, l, "variables: %s "
+				    "twice", m->name[j]);
+		strcpy(m->name[d], l->tok[2 + d]);
+	}
+	m->nvar = n;
+	return 0;
+}
+
+static int
+h_absolute(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	int d;
+
+	(void)k;
+	if (n != 1)
+		return lerr(err, esz, l, "absolute: one name or -");
+	m->absvar = -1;
+	for (d = 0; d < m->nvar; d++)
+		if (strcmp(l->tok[2], m->name[d]) == 0)
+			m->absvar = d;
+	if (m->absvar < 0 && strcmp(l->tok[2], "-") != 0)
+		return lerr(err, esz, l, "absolute: %s is not a variable",
+		    l->tok[2]);
+	return 0;
+}
+
+/* lower, upper: a finite number per variable */
+static int
+h_bounds(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	double *v = (double *)(void *)((char *)m + k->off);
+	int d;
+
+	if (n != m->nvar)
+		return lerr(err, esz, l, "%s: expected %d values, one "
+		    "per variable", k->key, m->nvar);
+	for (d = 0; d < n; d++)
+		if (parse_num(l->tok[2 + d], &v[d]) || !isfinite(v[d]))
+			return lerr(err, esz, l, "%s: not a finite number: %s",
+			    k->key, l->tok[2 + d]);
+	return 0;
+}
+
+/* degree, nodes: a whole number per variable, k->min to k->max */
+static int
+h_counts(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	int *v = (int *)(void *)((char *)m + k->off), d, i;
+
+	if (n != m->nvar)
+		return lerr(err, esz, l, "%s: expected %d values, one "
+		    "per variable", k->key, m->nvar);
+	for (d = 0; d < n; d++) {
+		if (parse_int(l->tok[2 + d], k->min, k->max, &i))
+			return lerr(err, esz, l, "%s: not an integer from %d "
+			    "to %d: %s", k->key, k->min, k->max,
+			    l->tok[2 + d]);
+		v[d] = i;
 	}
 	return 0;
 }
 
-/* The bit of a header key that may appear once, or 0. */
-static unsigned
-key_bit(const char *key)
+static int
+h_method(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
 {
-	static const struct { const char *k; unsigned b; } keys[] = {
-		{ "target", K_TARGET }, { "variables", K_VARS },
-		{ "absolute", K_ABS }, { "lower", K_LOWER },
-		{ "upper", K_UPPER }, { "degree", K_DEGREE },
-		{ "method", K_METHOD }, { "nodes", K_NODES },
-		{ "power", K_POWER },
-	};
-	size_t i;
+	(void)k;
+	if (n == 1 && strcmp(l->tok[2], "lsq") == 0)
+		m->method = CHEB_LSQ;
+	else if (n == 1 && strcmp(l->tok[2], "shepard") == 0)
+		m->method = CHEB_SHEPARD;
+	else
+		return lerr(err, esz, l, "method: lsq or shepard");
+	return 0;
+}
 
-	for (i = 0; i < sizeof(keys) / sizeof(keys[0]); i++)
-		if (strcmp(keys[i].k, key) == 0)
-			return keys[i].b;
+static int
+h_power(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	(void)k;
+	if (n != 1 || parse_int(l->tok[2], 2, CHEB_MAXPOWER, &m->power) ||
+	    m->power % 2)
+		return lerr(err, esz, l, "power: an even number from 2 to %d",
+		    CHEB_MAXPOWER);
+	return 0;
+}
+
+static int
+h_range(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	(void)k;
+	if (n != 2 || parse_num(l->tok[2], &m->tlo) ||
+	    parse_num(l->tok[3], &m->thi))
+		return lerr(err, esz, l, "target_range: expected two "
+		    "numbers");
+	return 0;
+}
+
+/* records, clamped, e, cond, ridge: one number */
+static int
+h_number(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	double x;
+
+	if (n != 1 || parse_num(l->tok[2], &x))
+		return lerr(err, esz, l, "%s: expected a number", k->key);
+	*(double *)(void *)((char *)m + k->off) = x;
+	return 0;
+}
+
+static int
+h_derived(const struct lines *l, int n, const struct hkey *k,
+    struct cheb_model *m, char *err, size_t esz)
+{
+	(void)k;
+	if (n != 4 || strlen(l->tok[2]) >= CHEB_NAMESZ ||
+	    strlen(l->tok[3]) >= CHEB_NAMESZ || strlen(l->tok[4]) >=
+	    CHEB_NAMESZ || parse_int(l->tok[5], 1, 1000000, &m->dwindow))
+		return lerr(err, esz, l, "derived: expected VAR T X WINDOW");
+	strcpy(m->derived, l->tok[2]);
+	strcpy(m->dt, l->tok[3]);
+	strcpy(m->dx, l->tok[4]);
 	return 0;
 }
 
