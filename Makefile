@@ -13,7 +13,12 @@ CFLAGS  = -std=c11 $(OPT) -g -Wall -Wextra -Wshadow -Wstrict-prototypes \
           -Wmissing-prototypes -pedantic
 CPPFLAGS = -D_POSIX_C_SOURCE=200809L -DERKIT_VERSION='"$(VERSION)"'
 LDFLAGS =
-LDLIBS  = -lm -lpthread
+LDLIBS  = -lm
+# Threads: lib/chebacc.c and lib/hysfit.c call pthread_* (nm -u obj/lib/*.o),
+# and liberkit.a brings in an object only where it is used, so -lpthread
+# goes only to what links those two: erfit, erident and their tests.
+%/bin/erfit %/bin/erident %/tests/test_cheb %/tests/test_hysteresis \
+%/fuzz/fuzz_erfit %/fuzz/fuzz_erident: LDLIBS += -lpthread
 
 # B is the build directory: obj for the normal build, obj-san for the
 # sanitizer build (make check runs both).
