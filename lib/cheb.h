@@ -116,6 +116,7 @@ struct cheb_sums {
 	struct dd *sff;		/* per fold */
 	struct dd *mom, *b;	/* folds x nmom, folds x nb */
 	double *num, *den, *hitn, *hits;	/* folds x nnode (Shepard) */
+	/* two blocks: n, num, den, hitn, hits at n; sff, mom, b at sff */
 };
 
 /*

@@ -60,6 +60,7 @@ static double	ipow(double, int);
 static int	same_setup(const struct cheb_model *,
 		    const struct cheb_model *);
 static void	vadd(double *, const double *, size_t);
+static size_t	nsums(const struct cheb_sums *, size_t *);
 
 /*
  * The sums
@@ -132,7 +133,7 @@ int
 cheb_sums_init(struct cheb_sums *s, const struct cheb_model *m, int folds,
     char *err, size_t esz)
 {
-	size_t nf;
+	size_t nf, ndd;
 	int d;
 
 	memset(s, 0, sizeof(*s));
@@ -155,18 +156,29 @@ cheb_sums_init(struct cheb_sums *s, const struct cheb_model *m, int folds,
 	s->nnode = m->method == CHEB_SHEPARD ? cheb_prod(s->m.nodes, 0,
 	    m->nvar) : 0;
 	nf = (size_t)folds;
-	s->n = xmalloc(nf * sizeof(double));
-	s->sff = xmalloc(nf * sizeof(struct dd));
-	s->mom = xmalloc(nf * s->nmom * sizeof(struct dd));
-	s->b = xmalloc(nf * s->nb * sizeof(struct dd));
+	s->n = xmalloc(nsums(s, &ndd) * sizeof(double));
+	s->sff = xmalloc(ndd * sizeof(struct dd));
+	s->mom = s->sff + nf;
+	s->b = s->mom + nf * s->nmom;
 	if (s->nnode) {
-		s->num = xmalloc(nf * s->nnode * sizeof(double));
-		s->den = xmalloc(nf * s->nnode * sizeof(double));
-		s->hitn = xmalloc(nf * s->nnode * sizeof(double));
-		s->hits = xmalloc(nf * s->nnode * sizeof(double));
+		s->num = s->n + nf;
+		s->den = s->num + nf * s->nnode;
+		s->hitn = s->den + nf * s->nnode;
+		s->hits = s->hitn + nf * s->nnode;
 	}
 	cheb_sums_zero(s);
 	return 0;
+}
+
+/* the sums' doubles (n, num, den, hitn, hits), and *ndd double-doubles
+   (sff, mom, b): the two blocks they are in */
+static size_t
+nsums(const struct cheb_sums *s, size_t *ndd)
+{
+	size_t nf = (size_t)s->folds;
+
+	*ndd = nf * (1 + s->nmom + s->nb);
+	return nf * (1 + 4 * s->nnode);
 }
 
 void
@@ -174,30 +186,17 @@ cheb_sums_free(struct cheb_sums *s)
 {
 	free(s->n);
 	free(s->sff);
-	free(s->mom);
-	free(s->b);
-	free(s->num);
-	free(s->den);
-	free(s->hitn);
-	free(s->hits);
 	memset(s, 0, sizeof(*s));
 }
 
 void
 cheb_sums_zero(struct cheb_sums *s)
 {
-	size_t nf = (size_t)s->folds;
+	size_t nd, ndd;
 
-	memset(s->n, 0, nf * sizeof(double));
-	memset(s->sff, 0, nf * sizeof(struct dd));
-	memset(s->mom, 0, nf * s->nmom * sizeof(struct dd));
-	memset(s->b, 0, nf * s->nb * sizeof(struct dd));
-	if (s->nnode) {
-		memset(s->num, 0, nf * s->nnode * sizeof(double));
-		memset(s->den, 0, nf * s->nnode * sizeof(double));
-		memset(s->hitn, 0, nf * s->nnode * sizeof(double));
-		memset(s->hits, 0, nf * s->nnode * sizeof(double));
-	}
+	nd = nsums(s, &ndd);
+	memset(s->n, 0, nd * sizeof(double));
+	memset(s->sff, 0, ndd * sizeof(struct dd));
 }
 
 /* the same fit: everything that shapes the sums, bounds to the bit */
@@ -240,18 +239,11 @@ cheb_vadd_dd(struct dd *a, const struct dd *b, size_t n)
 void
 cheb_sums_add_arrays(struct cheb_sums *dst, const struct cheb_sums *src)
 {
-	size_t nf = (size_t)dst->folds;
+	size_t nd, ndd;
 
-	vadd(dst->n, src->n, nf);
-	cheb_vadd_dd(dst->sff, src->sff, nf);
-	cheb_vadd_dd(dst->mom, src->mom, nf * dst->nmom);
-	cheb_vadd_dd(dst->b, src->b, nf * dst->nb);
-	if (dst->nnode) {
-		vadd(dst->num, src->num, nf * dst->nnode);
-		vadd(dst->den, src->den, nf * dst->nnode);
-		vadd(dst->hitn, src->hitn, nf * dst->nnode);
-		vadd(dst->hits, src->hits, nf * dst->nnode);
-	}
+	nd = nsums(dst, &ndd);
+	vadd(dst->n, src->n, nd);
+	cheb_vadd_dd(dst->sff, src->sff, ndd);
 }
 
 int
