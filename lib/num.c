@@ -58,7 +58,10 @@ static int	 multipleofpow5(uint64_t, uint32_t);
 static int	 multipleofpow2(uint64_t, uint32_t);
 static uint64_t	 mulshift64(uint64_t, const uint64_t *, int32_t);
 static int	 drop(uint64_t *, uint64_t *, uint64_t *, uint64_t);
+static void	 drop_exact(uint64_t *, uint64_t *, uint64_t *, uint8_t *,
+		    int *);
 static struct decimal d2d(uint64_t, uint32_t);
+static int	 fields(double, uint64_t *, uint32_t *);
 static struct decimal shortest(uint64_t, uint32_t);
 static int	 declen(uint64_t);
 static void	 put_digits(char *, uint64_t, int);
@@ -170,6 +173,21 @@ drop(uint64_t *vr, uint64_t *vp, uint64_t *vm, uint64_t p)
 	return up;
 }
 
+/* drop a digit of vr, vp, vm, noting the digit dropped from vr in *last
+   and whether all before it were zeros in *zeros (the exact case) */
+static inline void
+drop_exact(uint64_t *vr, uint64_t *vp, uint64_t *vm, uint8_t *last,
+    int *zeros)
+{
+	uint64_t q = *vr / 10;
+
+	*zeros &= *last == 0;
+	*last = (uint8_t)(*vr - 10 * q);
+	*vr = q;
+	*vp /= 10;
+	*vm /= 10;
+}
+
 /*
  * The shortest decimal in the rounding interval of the finite, nonzero
  * double with fields (mant, ex); among the shortest, the closest.
@@ -178,9 +196,9 @@ static struct decimal
 d2d(uint64_t mant, uint32_t ex)
 {
 	struct decimal d;
-	uint64_t m2, mv, vr, vp, vm, out, vpdiv, vmdiv, vrdiv;
+	uint64_t m2, mv, vr, vp, vm, out;
 	int32_t e2, e10, removed = 0;
-	uint32_t mmshift, q, vrmod, vmmod;
+	uint32_t mmshift, q;
 	int accept, vmzeros = 0, vrzeros = 0, roundup = 0;
 	uint8_t lastdigit = 0;
 
@@ -249,39 +267,16 @@ d2d(uint64_t mant, uint32_t ex)
 	/* Drop digits while the interval still holds a shorter number */
 	if (vmzeros || vrzeros) {
 		/* rare general case: track exactness for ties and bounds */
-		for (;;) {
-			vpdiv = vp / 10;
-			vmdiv = vm / 10;
-			if (vpdiv <= vmdiv)
-				break;
-			vmmod = (uint32_t)(vm - 10 * vmdiv);
-			vrdiv = vr / 10;
-			vrmod = (uint32_t)(vr - 10 * vrdiv);
-			vmzeros &= vmmod == 0;
-			vrzeros &= lastdigit == 0;
-			lastdigit = (uint8_t)vrmod;
-			vr = vrdiv;
-			vp = vpdiv;
-			vm = vmdiv;
+		while (vp / 10 > vm / 10) {
+			vmzeros &= vm % 10 == 0;
+			drop_exact(&vr, &vp, &vm, &lastdigit, &vrzeros);
 			removed++;
 		}
-		if (vmzeros) {
-			for (;;) {
-				vmdiv = vm / 10;
-				vmmod = (uint32_t)(vm - 10 * vmdiv);
-				if (vmmod != 0)
-					break;
-				vpdiv = vp / 10;
-				vrdiv = vr / 10;
-				vrmod = (uint32_t)(vr - 10 * vrdiv);
-				vrzeros &= lastdigit == 0;
-				lastdigit = (uint8_t)vrmod;
-				vr = vrdiv;
-				vp = vpdiv;
-				vm = vmdiv;
+		if (vmzeros)
+			while (vm % 10 == 0) {
+				drop_exact(&vr, &vp, &vm, &lastdigit, &vrzeros);
 				removed++;
 			}
-		}
 		/* exactly ...5000: round half to even */
 		if (vrzeros && lastdigit == 5 && vr % 2 == 0)
 			lastdigit = 4;
@@ -465,18 +460,26 @@ special(char *buf, int neg, uint64_t mant)
 	return (int)strlen(s);
 }
 
+/* x's sign (the return: 1 negative), mantissa and exponent fields */
+static int
+fields(double x, uint64_t *mant, uint32_t *ex)
+{
+	union { double d; uint64_t u; } v = { x };
+
+	*mant = v.u & MANT_MASK;
+	*ex = (uint32_t)(v.u >> MANT_BITS) & EXP_INF;
+	return (int)(v.u >> 63);
+}
+
 int
 num_format(double x, char *buf)
 {
 	struct decimal d;
-	uint64_t bits, mant;
+	uint64_t mant;
 	uint32_t ex;
 	int neg, n;
 
-	memcpy(&bits, &x, sizeof(bits));
-	neg = (int)(bits >> 63);
-	mant = bits & MANT_MASK;
-	ex = (uint32_t)(bits >> MANT_BITS) & EXP_INF;
+	neg = fields(x, &mant, &ex);
 	if (ex == EXP_INF)
 		return special(buf, neg, mant);
 	if (ex == 0 && mant == 0) {
@@ -505,7 +508,7 @@ int
 num_format_prec(double x, int prec, char *buf)
 {
 	struct decimal d;
-	uint64_t bits, mant, hi, rem, half;
+	uint64_t mant, hi, rem, half;
 	uint32_t ex;
 	int neg, n, xe;
 
@@ -513,10 +516,7 @@ num_format_prec(double x, int prec, char *buf)
 		prec = 1;
 	if (prec > 17)
 		prec = 17;
-	memcpy(&bits, &x, sizeof(bits));
-	neg = (int)(bits >> 63);
-	mant = bits & MANT_MASK;
-	ex = (uint32_t)(bits >> MANT_BITS) & EXP_INF;
+	neg = fields(x, &mant, &ex);
 	if (ex == EXP_INF)
 		return special(buf, neg, mant);
 	if (ex == 0 && mant == 0)
@@ -550,10 +550,9 @@ slow:
 static double
 bits2d(uint64_t bits)
 {
-	double d;
+	union { uint64_t u; double d; } v = { bits };
 
-	memcpy(&d, &bits, sizeof(d));
-	return d;
+	return v.d;
 }
 
 static int
