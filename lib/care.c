@@ -208,6 +208,30 @@ symmetrise(double *x, size_t n)
 }
 
 /*
+ * One step of the scaled Newton iteration for the matrix sign over the n
+ * entries of a: a = (c a + ai / c) / 2, ai the inverse of a.  1 when it
+ * has converged (after the first step, it, a change of at most tol times
+ * the new norm), -1 when it overflowed, 0 to go on.
+ */
+static int
+sign_step(double *a, const double *ai, size_t n, double c, double tol,
+    size_t it)
+{
+	double diff = 0, nrm = 0, nv;
+	size_t i;
+
+	for (i = 0; i < n; i++) {
+		nv = 0.5 * (c * a[i] + ai[i] / c);
+		diff += fabs(nv - a[i]);
+		nrm += fabs(nv);
+		a[i] = nv;
+	}
+	if (!isfinite(nrm))
+		return -1;
+	return diff <= tol * nrm && it > 0;
+}
+
+/*
  * A^T P + P A + Q = 0 by the sign function: with A_0 = A, Q_0 = Q,
  *	A_{k+1} = (c A_k + (c A_k)^-1) / 2,
  *	Q_{k+1} = (c Q_k + A_k^-T Q_k A_k^-1 / c) / 2,
@@ -220,8 +244,8 @@ lyap_sign(const double *a, const double *q, double *p, size_t n)
 	double *ak = xmalloc(nn * sizeof(*ak)), *ai = xmalloc(nn * sizeof(*ai));
 	double *qk = xmalloc(nn * sizeof(*qk)), *t = xmalloc(nn * sizeof(*t));
 	double *t2 = xmalloc(nn * sizeof(*t2)), *u = xmalloc(nn * sizeof(*u));
-	double ld, c, diff, nrm;
-	int rc = -1;
+	double ld, c;
+	int rc = -1, st;
 
 	memcpy(ak, a, nn * sizeof(*ak));
 	memcpy(qk, q, nn * sizeof(*qk));
@@ -235,18 +259,9 @@ lyap_sign(const double *a, const double *q, double *p, size_t n)
 		mat_mul(t2, t, u, n, n, n);
 		for (i = 0; i < nn; i++)
 			qk[i] = 0.5 * (c * qk[i] + u[i] / c);
-		diff = 0;
-		nrm = 0;
-		for (i = 0; i < nn; i++) {
-			double nv = 0.5 * (c * ak[i] + ai[i] / c);
-
-			diff += fabs(nv - ak[i]);
-			nrm += fabs(nv);
-			ak[i] = nv;
-		}
-		if (!isfinite(nrm))
+		if ((st = sign_step(ak, ai, nn, c, 1e-13, it)) < 0)
 			goto out;
-		if (diff <= 1e-13 * nrm && it > 0)
+		if (st)
 			break;
 	}
 	if (it == SIGN_MAXIT)
@@ -345,8 +360,8 @@ care_solve(const double *a, const double *b, const double *q,
 	double *work = xmalloc(3 * n * sizeof(*work));
 	double *res = xmalloc(nn * sizeof(*res)), *xn = xmalloc(nn * sizeof(*xn));
 	double *ak = xmalloc(nn * sizeof(*ak)), *qk = xmalloc(nn * sizeof(*qk));
-	double ld, c, diff, nrm, rr, best;
-	int rc = -1;
+	double ld, c, rr, best;
+	int rc = -1, st;
 
 	if (mat_inv(r, ri, m, NULL) != 0)
 		goto out;
@@ -389,17 +404,9 @@ care_solve(const double *a, const double *b, const double *q,
 		if (mat_inv(z, zi, n2, &ld) != 0)
 			goto out;
 		c = it < 30 ? exp2(-ld / (double)n2) : 1;
-		diff = nrm = 0;
-		for (i = 0; i < n2 * n2; i++) {
-			double nv = 0.5 * (c * z[i] + zi[i] / c);
-
-			diff += fabs(nv - z[i]);
-			nrm += fabs(nv);
-			z[i] = nv;
-		}
-		if (!isfinite(nrm))
+		if ((st = sign_step(z, zi, n2 * n2, c, 1e-12, it)) < 0)
 			goto out;
-		if (diff <= 1e-12 * nrm && it > 0)
+		if (st)
 			break;
 	}
 	if (it == SIGN_MAXIT)
