@@ -161,3 +161,19 @@ cheb_eval(const struct cheb_model *m, const double *vars, int *clamped)
 	}
 	return acc;
 }
+
+void
+cheb_vars3(const struct cheb_model *m, double *vars, int i0, double x0,
+    int i1, double x1, int i2, double x2)
+{
+	int d;
+
+	for (d = 0; d < m->nvar; d++)
+		vars[d] = 0;
+	if (i0 >= 0)
+		vars[i0] = x0;
+	if (i1 >= 0)
+		vars[i1] = x1;
+	if (i2 >= 0)
+		vars[i2] = x2;
+}

@@ -87,6 +87,13 @@ void	cheb_model_free(struct cheb_model *);
  */
 double	cheb_eval(const struct cheb_model *, const double *vars,
 	    int *clamped);
+/*
+ * vars for a model of (some of) three quantities: vars[i0] = x0, vars[i1]
+ * = x1, vars[i2] = x2 (an index < 0: that quantity is not a variable),
+ * every other variable 0.
+ */
+void	cheb_vars3(const struct cheb_model *, double *vars, int i0,
+	    double x0, int i1, double x1, int i2, double x2);
 /* the model file (erfit(1)); 0, or -1 on a write error */
 int	cheb_model_write(FILE *, const struct cheb_model *);
 /*

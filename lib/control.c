@@ -148,7 +148,7 @@ inverse_cmd(struct ctl *c, const struct st_sim *sim, int j, double fc)
 	const struct st_damper *d = &sim->d[j];
 	const double *s = sim->z + 2 * sim->n + ST_NDS * j;
 	double vars[CHEB_MAXVAR], ds[ST_NDS], dr, dd, f0, f1, e;
-	int a = d->story - 1, k, out = 0;
+	int a = d->story - 1, out = 0;
 
 	dr = sim->dr[a];
 	dd = sim->ddr[a];
@@ -166,13 +166,7 @@ inverse_cmd(struct ctl *c, const struct st_sim *sim, int j, double fc)
 		c->nclamp[2]++;
 		return d->vmax;
 	}
-	for (k = 0; k < c->inv->nvar; k++)
-		vars[k] = 0;
-	if (c->ix >= 0)
-		vars[c->ix] = dr;
-	if (c->iv >= 0)
-		vars[c->iv] = dd;
-	vars[c->iff] = fabs(fc);
+	cheb_vars3(c->inv, vars, c->ix, dr, c->iv, dd, c->iff, fabs(fc));
 	e = cheb_eval(c->inv, vars, &out);
 	return e < 0 ? 0 : e > d->vmax ? d->vmax : e;
 }
@@ -285,6 +279,19 @@ observe(struct ctl *c, const struct st_sim *sim)
 	c->tprev = sim->t;
 }
 
+/* the force the gains want of damper j: -G_j (zx, zv) */
+static double
+wanted(const struct ctl *c, int j, int n, const double *zx, const double *zv)
+{
+	double fc = 0;
+	int i;
+
+	for (i = 0; i < n; i++)
+		fc -= c->g[j * 2 * n + i] * zx[i] + c->g[j * 2 * n + n + i] *
+		    zv[i];
+	return fc;
+}
+
 static double
 heaviside(double x, double vmax)
 {
@@ -321,10 +328,7 @@ ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
 			cmd[j] = c->v;
 			break;
 		case CTL_CLIPPED:
-			for (fc = 0, i = 0; i < n; i++)
-				fc -= c->g[j * 2 * n + i] * zx[i] +
-				    c->g[j * 2 * n + n + i] * zv[i];
-			c->fc[j] = fc;
+			c->fc[j] = fc = wanted(c, j, n, zx, zv);
 			cmd[j] = heaviside((fc - f) * f, vmax);
 			if (cmd[j] > 0 && !((fc - f) * f > 0))
 				c->nviol++;
@@ -359,10 +363,7 @@ ctl_command(void *ctx, const struct st_sim *sim, double *cmd)
 			    fabs(f), vmax);
 			break;
 		case CTL_INVERSE:
-			for (fc = 0, i = 0; i < n; i++)
-				fc -= c->g[j * 2 * n + i] * zx[i] +
-				    c->g[j * 2 * n + n + i] * zv[i];
-			c->fc[j] = fc;
+			c->fc[j] = fc = wanted(c, j, n, zx, zv);
 			cmd[j] = inverse_cmd(c, sim, j, fc);
 			break;
 		case CTL_SKYHOOK:

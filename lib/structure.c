@@ -290,14 +290,7 @@ st_damper_force(const struct st_damper *d, const double *s, double x,
 			return k == DAMPER_OK ? st.f * v / v0 : NAN;
 		}
 	case SD_CHEB:
-		for (k = 0; k < d->cheb->nvar; k++)
-			vars[k] = 0;
-		if (d->cx >= 0)
-			vars[d->cx] = x;
-		if (d->cv >= 0)
-			vars[d->cv] = v;
-		if (d->ce >= 0)
-			vars[d->ce] = u;
+		cheb_vars3(d->cheb, vars, d->cx, x, d->cv, v, d->ce, u);
 		cl = 0;
 		x = cheb_eval(d->cheb, vars, &cl);
 		if (cl && out)
