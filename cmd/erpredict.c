@@ -19,7 +19,6 @@
 #include "hysteresis.h"
 #include "lagvar.h"
 #include "num.h"
-#include "roots.h"
 #include "util.h"
 
 #define MAXPAR	(2 * CHEB_MAXVAR + 6)
@@ -110,14 +109,6 @@ static void	predict_hys(struct erk *);
 static int	out_of_bounds(struct erk *, const double *);
 static void	inverse(struct erk *);
 static void	grid(struct erk *);
-static double	force_gap(double, void *);
-
-/* |f| of the forward model at field E, less the wanted |f| */
-struct gap {
-	double *fv;	/* the forward model's variables at this motion */
-	int fe;		/* which of them is the field */
-	double fw;	/* the wanted |f| */
-};
 static void	add_group(const char *, size_t, double, double, int);
 static void	write_summary(struct erk *);
 
@@ -492,9 +483,8 @@ predict(struct erk *e)
 static void
 inverse(struct erk *e)
 {
-	double iv[CHEB_MAXVAR], fv[CHEB_MAXVAR], E, flo, fhi, fw;
-	int d, fe = -1, cl, reachable;
-	const char *status = "none";
+	double iv[CHEB_MAXVAR], fv[CHEB_MAXVAR], E, fw;
+	int d, fe = -1, cl, status;
 
 	for (d = 0; d < model.nvar; d++)
 		iv[d] = get_var(e, d);
@@ -517,54 +507,11 @@ inverse(struct erk *e)
 	E = cheb_eval(&model, iv, &cl);
 	if (cl && out_of_bounds(e, iv))
 		return;
-	reachable = fe >= 0 && !isnan(fw);
-	if (reachable) {
-		fv[fe] = emin;
-		flo = fabs(cheb_eval(&fwd, fv, &cl));
-		fv[fe] = emax;
-		fhi = fabs(cheb_eval(&fwd, fv, &cl));
-		if (cl && out_of_bounds(e, iv))
-			return;
-		if (fw <= flo) {
-			E = emin;
-			status = "emin";
-			reachable = 0;
-		} else if (fw >= fhi) {
-			E = emax;
-			status = "emax";
-			reachable = 0;
-		}
-	}
-	if (refine && reachable) {
-		/* |f(emin)| < |f| < |f(emax)|: a root is bracketed, whatever
-		   the inverse model said */
-		struct gap g = { fv, fe, fw };
-		double x;
-
-		if (root_brent_fab(force_gap, &g, emin, flo - fw, emax,
-		    fhi - fw, 0, 200, &x) == ROOT_OK)
-			E = x;
-		else
-			status = "no-root";
-	} else if (strcmp(status, "none") == 0 && E < emin) {
-		E = emin;
-		status = "emin";
-	} else if (strcmp(status, "none") == 0 && E > emax) {
-		E = emax;
-		status = "emax";
-	}
+	E = cheb_field(&fwd, fv, fe, fw, E, emin, emax, refine, &status, &cl);
+	if (cl && out_of_bounds(e, iv))
+		return;
 	erk_num(e, 0, E);
-	erk_str(e, 1, status);
-}
-
-static double
-force_gap(double E, void *arg)
-{
-	struct gap *g = arg;
-	int cl;
-
-	g->fv[g->fe] = E;
-	return fabs(cheb_eval(&fwd, g->fv, &cl)) - g->fw;
+	erk_str(e, 1, cheb_field_names[status]);
 }
 
 /* The model on a grid over the bounds of its first two variables. */

@@ -177,3 +177,11 @@ cheb_vars3(const struct cheb_model *m, double *vars, int i0, double x0,
 	if (i2 >= 0)
 		vars[i2] = x2;
 }
+
+double
+cheb_rel_rms(double sse, double sff)
+{
+	if (!(sff > 0))
+		return NAN;
+	return sqrt((sse > 0 ? sse : 0) / sff);
+}

@@ -24,6 +24,7 @@
  *	chebsums.c	the sums: setup, one record in, the sum of two
  *	chebsolve.c	from the sums to coefficients and errors
  *	chebacc.c	the accumulator, the one user of threads (-lpthread)
+ *	chebinv.c	the field for a wanted force: inverse and forward model
  */
 #ifndef ERKIT_CHEB_H
 #define ERKIT_CHEB_H
@@ -94,6 +95,31 @@ double	cheb_eval(const struct cheb_model *, const double *vars,
  */
 void	cheb_vars3(const struct cheb_model *, double *vars, int i0,
 	    double x0, int i1, double x1, int i2, double x2);
+/*
+ * The relative RMS error (6.12) from the sum of squared errors sse and the
+ * sum of squared measured values sff: sqrt(sse / sff), sse below 0 (the
+ * rounding of a sum of moments) taken as 0; NAN when sff is not > 0.
+ */
+double	cheb_rel_rms(double sse, double sff);
+
+/*
+ * The field for a wanted force (PHYSICS.md section 5.2.2): E, the
+ * inverse model's value at this motion, unless the forward model fwd
+ * says the wanted |f| = fw is out of reach here: at or below what emin
+ * gives, emin; at or above what emax gives, emax.  Otherwise, with
+ * refine, the field at which fwd gives exactly fw (Brent on
+ * [emin, emax]); without, E held to [emin, emax].  fv: fwd's variables
+ * at this motion; fv[fe], its field, is set here.  fe < 0 or fw NAN
+ * (no forward model or no wanted force): E held to [emin, emax].
+ * *status: how (CHEB_FIELD_*, named in cheb_field_names); *clamped:
+ * fwd's value at emax was taken at its bounds.
+ */
+enum { CHEB_FIELD_NONE, CHEB_FIELD_EMIN, CHEB_FIELD_EMAX, CHEB_FIELD_NOROOT };
+extern const char *const cheb_field_names[];
+double	cheb_field(const struct cheb_model *fwd, double *fv, int fe,
+	    double fw, double E, double emin, double emax, int refine,
+	    int *status, int *clamped);
+
 /* the model file (erfit(1)); 0, or -1 on a write error */
 int	cheb_model_write(FILE *, const struct cheb_model *);
 /*

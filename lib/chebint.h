@@ -6,6 +6,7 @@
  *	chebsums.c	the sums: setup, one record in, the sum of two
  *	chebsolve.c	from the sums to coefficients, errors, cross-validation
  *	chebacc.c	the threaded accumulator: records in, sums out
+ *	chebinv.c	the field for a wanted force
  */
 #ifndef ERKIT_CHEBINT_H
 #define ERKIT_CHEBINT_H

@@ -328,15 +328,6 @@ cheb_sse(const struct cheb_sums *s, const int *deg, const double *c,
 	return dd_add(dd_add(sff, dd_mul_d(cb, -2)), quad).hi;
 }
 
-/* (6.12) from a sum of squares; NAN without a scale */
-static double
-rel_rms(double sse, double sff)
-{
-	if (!(sff > 0))
-		return NAN;
-	return sqrt((sse > 0 ? sse : 0) / sff);
-}
-
 int
 cheb_fit(const struct cheb_sums *s, double ridge, struct cheb_model *m,
     char *err, size_t esz)
@@ -354,7 +345,7 @@ cheb_fit(const struct cheb_sums *s, double ridge, struct cheb_model *m,
 	}
 	for (f = 0; f < s->folds; f++)
 		sff += s->sff[f].hi;
-	m->e = rel_rms(cheb_sse(s, m->deg, m->c, -1), sff);
+	m->e = cheb_rel_rms(cheb_sse(s, m->deg, m->c, -1), sff);
 	return 0;
 }
 
@@ -381,10 +372,10 @@ cheb_cv(const struct cheb_sums *s, const int *deg, double ridge, double *ecv,
 		sse += fmax(cheb_sse(s, deg, c, f), 0);
 		sff += s->sff[f].hi;
 	}
-	*ecv = rel_rms(sse, sff);
+	*ecv = cheb_rel_rms(sse, sff);
 	if (cheb_solve(s, deg, -1, ridge, c, cond, err, esz))
 		goto out;
-	*etrain = rel_rms(cheb_sse(s, deg, c, -1), sff);
+	*etrain = cheb_rel_rms(cheb_sse(s, deg, c, -1), sff);
 	r = 0;
 out:
 	free(c);
