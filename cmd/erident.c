@@ -208,9 +208,10 @@ struct field {
 	size_t next;		/* the group's next field, or 0 */
 };
 struct group {
-	char *label;
+	const char *label;	/* glabels.s[its index] */
 	size_t first, last;	/* fields (index + 1), 0: none */
 };
+static struct labels glabels;
 static struct group *groups;
 static size_t ngroups;
 static struct field *fields;
@@ -482,17 +483,16 @@ static size_t
 find_group(const char *s, size_t len)
 {
 	size_t i;
+	int added;
 
-	for (i = 0; i < ngroups; i++)
-		if (strlen(groups[i].label) == len &&
-		    memcmp(groups[i].label, s, len) == 0)
-			return i;
-	groups = xrealloc(groups, (ngroups + 1) * sizeof(*groups));
-	groups[ngroups].label = xmalloc(len + 1);
-	memcpy(groups[ngroups].label, s, len);
-	groups[ngroups].label[len] = '\0';
-	groups[ngroups].first = groups[ngroups].last = 0;
-	return ngroups++;
+	i = labels_index(&glabels, s, len, &added);
+	if (added) {
+		groups = xrealloc(groups, glabels.n * sizeof(*groups));
+		groups[i].label = glabels.s[i];
+		groups[i].first = groups[i].last = 0;
+		ngroups = glabels.n;
+	}
+	return i;
 }
 
 /* the field E of group g, made on first sight */
@@ -525,8 +525,7 @@ free_groups(void)
 {
 	size_t i;
 
-	for (i = 0; i < ngroups; i++)
-		free(groups[i].label);
+	labels_free(&glabels);
 	for (i = 0; i < nfields; i++)
 		hb_acc_free(&fields[i].hb);
 	free(groups);

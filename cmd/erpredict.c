@@ -571,37 +571,25 @@ grid(struct erk *e)
 
 /* Error sums per group, in the order the groups first appear. */
 struct group {
-	char *label;
-	size_t len;
 	double n, sse, sff, maxabs, clamped;
 };
 static struct group *groups;
-static size_t ngroups, last;
+static struct labels glabels;
 
 static void
 add_group(const char *label, size_t len, double f, double y, int clamped)
 {
 	struct group *g;
 	double r = f - y;
+	size_t i;
+	int added;
 
-	if (last >= ngroups || groups[last].len != len ||
-	    memcmp(groups[last].label, label, len) != 0) {
-		for (last = 0; last < ngroups; last++)
-			if (groups[last].len == len &&
-			    memcmp(groups[last].label, label, len) == 0)
-				break;
-		if (last == ngroups) {
-			groups = xrealloc(groups, (ngroups + 1) *
-			    sizeof(*groups));
-			g = &groups[ngroups++];
-			memset(g, 0, sizeof(*g));
-			g->label = xmalloc(len + 1);
-			memcpy(g->label, label, len);
-			g->label[len] = '\0';
-			g->len = len;
-		}
+	i = labels_index(&glabels, label, len, &added);
+	if (added) {
+		groups = xrealloc(groups, glabels.n * sizeof(*groups));
+		memset(&groups[i], 0, sizeof(groups[i]));
 	}
-	g = &groups[last];
+	g = &groups[i];
 	g->n++;
 	g->sse += r * r;
 	g->sff += f * f;
@@ -618,19 +606,19 @@ write_summary(struct erk *e)
 	size_t i, off = summary_by ? 0 : 1;
 
 	erk_columns(e, names + off, 6 - off);
-	for (i = 0; i < ngroups; i++) {
+	for (i = 0; i < glabels.n; i++) {
 		struct group *g = &groups[i];
 
 		if (summary_by)
-			erk_str(e, 0, g->label);
+			erk_str(e, 0, glabels.s[i]);
 		erk_count(e, 1 - off, g->n);
 		erk_num(e, 2 - off, sqrt(g->sse / g->n));
 		erk_num(e, 3 - off, sqrt(g->sse / g->sff));
 		erk_num(e, 4 - off, g->maxabs);
 		erk_count(e, 5 - off, g->clamped);
 		erk_row(e);
-		free(g->label);
 	}
+	labels_free(&glabels);
 	free(groups);
 }
 

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "units.h"
+#include "util.h"
 
 struct unit {
 	const char *name;
@@ -108,8 +109,8 @@ dim_units(int dim, char *buf, int size)
 	buf[0] = '\0';
 	for (i = 0; i < sizeof(units) / sizeof(units[0]) && n < size; i++)
 		if (accepts(dim, units[i].dim))
-			n += snprintf(buf + n, (size_t)(size - n), "%s%s",
-			    n ? ", " : "", units[i].name);
+			n = (int)list_add(buf, (size_t)size, (size_t)n,
+			    n == 0, units[i].name);
 	return buf;
 }
 

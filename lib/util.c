@@ -171,3 +171,46 @@ nearest_name(const char *s, size_t len, const char *const *cand, size_t n)
 	}
 	return best;
 }
+
+size_t
+labels_index(struct labels *l, const char *s, size_t len, int *added)
+{
+	size_t i;
+
+	*added = 0;
+	if (l->last < l->n && l->len[l->last] == len &&
+	    memcmp(l->s[l->last], s, len) == 0)
+		return l->last;
+	for (i = 0; i < l->n; i++)
+		if (l->len[i] == len && memcmp(l->s[i], s, len) == 0)
+			return l->last = i;
+	l->s = xrealloc(l->s, (l->n + 1) * sizeof(*l->s));
+	l->len = xrealloc(l->len, (l->n + 1) * sizeof(*l->len));
+	l->s[i] = xmalloc(len + 1);
+	memcpy(l->s[i], s, len);
+	l->s[i][len] = '\0';
+	l->len[i] = len;
+	l->n++;
+	*added = 1;
+	return l->last = i;
+}
+
+void
+labels_free(struct labels *l)
+{
+	size_t i;
+
+	for (i = 0; i < l->n; i++)
+		free(l->s[i]);
+	free(l->s);
+	free(l->len);
+	memset(l, 0, sizeof(*l));
+}
+
+size_t
+list_add(char *buf, size_t size, size_t n, int first, const char *name)
+{
+	int k = snprintf(buf + n, size - n, "%s%s", first ? "" : ", ", name);
+
+	return n + (size_t)(k < 0 ? 0 : k);
+}

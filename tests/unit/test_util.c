@@ -93,11 +93,49 @@ test_nearest(void)
 	CHECK(near("v", NULL, 0) == NULL);
 }
 
+static void
+test_labels(void)
+{
+	struct labels l = { 0 };
+	int added;
+
+	CHECK(labels_index(&l, "b17", 1, &added) == 0 && added);
+	CHECK(labels_index(&l, "a", 1, &added) == 1 && added);
+	CHECK(labels_index(&l, "b", 1, &added) == 0 && !added);
+	CHECK(labels_index(&l, "a", 1, &added) == 1 && !added);
+	CHECK(labels_index(&l, "", 0, &added) == 2 && added);
+	/* a NUL inside: the length decides */
+	CHECK(labels_index(&l, "a\0x", 3, &added) == 3 && added);
+	CHECK(labels_index(&l, "a\0x", 3, &added) == 3 && !added);
+	CHECK(l.n == 4 && strcmp(l.s[0], "b") == 0 && l.len[3] == 3 &&
+	    strcmp(l.s[2], "") == 0);
+	labels_free(&l);
+	CHECK(l.n == 0 && l.s == NULL);
+}
+
+static void
+test_list(void)
+{
+	char b[8], e[16];
+	size_t n = 0;
+
+	n = list_add(b, sizeof(b), n, 1, "x");
+	n = list_add(b, sizeof(b), n, 0, "v");
+	CHECK(n == 4 && strcmp(b, "x, v") == 0);
+	n = list_add(b, sizeof(b), n, 0, "long");
+	CHECK(n == 10 && strcmp(b, "x, v, l") == 0);	/* cut short */
+	CHECK(errf(e, sizeof(e), "%s %d", "no", 42) == -1 &&
+	    strcmp(e, "no 42") == 0);
+	CHECK(errf(e, 4, "%s", "truncated") == -1 && strcmp(e, "tru") == 0);
+}
+
 int
 main(int argc, char **argv)
 {
 	(void)argc;
 	test_whole();
 	test_nearest();
+	test_labels();
+	test_list();
 	return check_report(argv[0]);
 }
