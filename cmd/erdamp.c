@@ -16,6 +16,7 @@
 
 #include "damper.h"
 #include "erk.h"
+#include "num.h"
 #include "util.h"
 
 enum {
@@ -421,13 +422,13 @@ force_record(struct erk *e)
 	if (derive)
 		erk_num(e, O_VEL, v);
 	erk_num(e, O_V, damper_V(&d));
-	erk_num_or_empty(e, O_QI, s.Qi + 0.0);
-	erk_num(e, O_QO, s.Qo + 0.0);		/* no "-0" at rest */
-	erk_num_or_empty(e, O_DPDX, s.dpdx + 0.0);
-	erk_num_or_empty(e, O_DP, s.dpdx * d.l + 0.0);
-	erk_num(e, O_FMODEL, s.f + 0.0);
-	erk_num(e, O_FEQUAL, fe + 0.0);
-	erk_num(e, O_F0, s0.f + 0.0);
+	erk_num_or_empty(e, O_QI, num_no_minus0(s.Qi));
+	erk_num(e, O_QO, num_no_minus0(s.Qo));	/* no "-0" at rest */
+	erk_num_or_empty(e, O_DPDX, num_no_minus0(s.dpdx));
+	erk_num_or_empty(e, O_DP, num_no_minus0(s.dpdx * d.l));
+	erk_num(e, O_FMODEL, num_no_minus0(s.f));
+	erk_num(e, O_FEQUAL, num_no_minus0(fe));
+	erk_num(e, O_F0, num_no_minus0(s0.f));
 	if (r == DAMPER_STATIC) {
 		/* 0/0: with a yield stress the plug holds the plates */
 		if (d.tau_y > 0)
@@ -577,8 +578,8 @@ run_generate(struct erk *e)
 		if (damper_motion_at(&motion, i, &t, &x, &v, &E) != 0)
 			die("bad motion parameters");
 		erk_num(e, G_T, t);
-		erk_num(e, G_X, x + 0.0);
-		erk_num(e, G_V, v + 0.0);
+		erk_num(e, G_X, num_no_minus0(x));
+		erk_num(e, G_V, num_no_minus0(v));
 		erk_num(e, G_E, E);
 		erk_row(e);
 	}

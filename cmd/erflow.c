@@ -18,6 +18,7 @@
 #include "damper.h"
 #include "erk.h"
 #include "hb.h"
+#include "num.h"
 #include "slit.h"
 #include "util.h"
 
@@ -574,8 +575,8 @@ put_state(struct erk *e, const struct slit *s, double Q,
 		erk_num_or_empty(e, O_DP, st->dpdx * erk_get(e, &par[P_L]));
 	if (slit_dimless(s, Q, st, &d) == SLIT_OK) {
 		erk_num_or_empty(e, O_P, d.P);
-		erk_num(e, O_T, d.T + 0.0);	/* no "-0" for Q < 0 */
-		erk_num(e, O_V, d.V + 0.0);
+		erk_num(e, O_T, num_no_minus0(d.T));	/* no "-0" for Q < 0 */
+		erk_num(e, O_V, num_no_minus0(d.V));
 		erk_num_or_empty(e, O_A, d.A);
 		if (slit_approx(d.T, d.V, &Pa) == 0) {
 			erk_num(e, O_PAPPROX, Pa);

@@ -545,6 +545,12 @@ slow:
 	return snprintf(buf, NUM_BUFSZ, "%.*g", prec, x);
 }
 
+double
+num_no_minus0(double x)
+{
+	return x + 0.0;
+}
+
 /* ------------------------------------------------------------ input */
 
 static double

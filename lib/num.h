@@ -43,4 +43,11 @@ int	num_format(double x, char *buf);
  */
 int	num_format_prec(double x, int prec, char *buf);
 
+/*
+ * x, except +0 for -0 (x + 0.0): for a quantity printed that is 0 at
+ * rest and would otherwise print "-0" there (a flow or force of a
+ * negative velocity that vanishes).
+ */
+double	num_no_minus0(double x);
+
 #endif
