@@ -18,6 +18,7 @@
 #include "erk.h"
 #include "hysfile.h"
 #include "hysteresis.h"
+#include "num.h"
 #include "structure.h"
 #include "util.h"
 
@@ -993,6 +994,7 @@ sweep(struct erk *e)
 	static const char *const cols[] = { "cmd", "objective", "best" };
 	struct run *r = xmalloc(sizeof(*r));
 	double vmax = 0, *obj = xmalloc((size_t)nsweep * sizeof(*obj));
+	char b1[NUM_BUFSZ], b2[NUM_BUFSZ];
 	long i, best = 0;
 	size_t k;
 	int j, oi = objective_index();
@@ -1005,8 +1007,9 @@ sweep(struct erk *e)
 		run_init(r, CTL_CONSTANT, v);
 		for (k = 0; k < nr; k++)
 			if (run_step(r, rt[k], rag[k]) != 0)
-				die("sweep: the simulation blew up at t = %g "
-				    "with command %g", rt[k], v);
+				die("sweep: the simulation blew up at t = %s "
+				    "with command %s", num_str(rt[k], b1),
+				    num_str(v, b2));
 		obj[i] = objective_value(r, oi);
 		if (obj[i] < obj[best])
 			best = i;
@@ -1107,12 +1110,14 @@ run_generate(struct erk *e)
 static void
 failed(struct erk *e, const struct st_sim *s, const char *what, double t)
 {
+	char b[NUM_BUFSZ];
+
 	if (s->failed == 2)
 		die("line %ld: %smore than 1e6 RK4 steps in one record step at "
-		    "t = %g (--step too short, or a damper too stiff)",
-		    erk_line(e), what, t / tscale);
-	die("line %ld: %sthe simulation blew up (not finite) at t = %g",
-	    erk_line(e), what, t / tscale);
+		    "t = %s (--step too short, or a damper too stiff)",
+		    erk_line(e), what, num_str(t / tscale, b));
+	die("line %ld: %sthe simulation blew up (not finite) at t = %s",
+	    erk_line(e), what, num_str(t / tscale, b));
 }
 
 int
@@ -1122,6 +1127,7 @@ main(int argc, char **argv)
 	struct run *r, *ref = NULL;
 	const char *outnames[NQMAX];
 	double q[NQMAX], t, ag, tprev = -INFINITY;
+	char b1[NUM_BUFSZ], b2[NUM_BUFSZ];
 	int k, nv;
 
 	progname = "ercontrol";
@@ -1164,8 +1170,9 @@ main(int argc, char **argv)
 		t = erk_get(&e, &par[P_T]) * tscale;
 		ag = erk_get(&e, &par[P_AG]);
 		if (!erk_failed(&e) && !(t > tprev))
-			erk_fail(&e, &par[P_T], "time does not increase (%g "
-			    "after %g)", t / tscale, tprev / tscale);
+			erk_fail(&e, &par[P_T], "time does not increase (%s "
+			    "after %s)", num_str(t / tscale, b1),
+			    num_str(tprev / tscale, b2));
 		if (!erk_failed(&e)) {
 			tprev = t;
 			if (law == CTL_SWEEP) {

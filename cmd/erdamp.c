@@ -452,7 +452,7 @@ run_loops(struct erk *e)
 	double *t = NULL, *x = NULL, *f = NULL, tt, xx, ff;
 	size_t n = 0, cap = 0, ntest = 0, tcap = 0, nc, i, k, ncyc = 0, nnone;
 	const char *lab;
-	char where[256];
+	char where[256], b1[NUM_BUFSZ], b2[NUM_BUFSZ];
 	size_t len;
 	int newtest;
 
@@ -468,8 +468,8 @@ run_loops(struct erk *e)
 		    (strlen(tests[ntest - 1].label) != len ||
 		    memcmp(tests[ntest - 1].label, lab, len) != 0));
 		if (!erk_failed(e) && !newtest && !(tt > t[n - 1]))
-			erk_fail(e, &par[P_T], "time does not increase: %g "
-			    "after %g", tt, t[n - 1]);
+			erk_fail(e, &par[P_T], "time does not increase: %s "
+			    "after %s", num_str(tt, b1), num_str(t[n - 1], b2));
 		if (!erk_failed(e)) {
 			if (n == cap) {
 				cap = grow(cap, n + 1, 4096);

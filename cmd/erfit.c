@@ -540,7 +540,7 @@ main(int argc, char **argv)
 	struct cheb_acc *acc[MAXRATE];
 	struct cheb_model m;
 	struct erk e;
-	char err[512];
+	char err[512], b1[NUM_BUFSZ];
 	FILE *fp;
 	int r, nacc, best = 0, nth;
 
@@ -569,8 +569,8 @@ main(int argc, char **argv)
 			lagvar_reset(&cvlag[r]);
 			if (lagvar_name(m.name[cvvar], CHEB_NAMESZ,
 			    lagv[cvvar].col, rates[r]) >= CHEB_NAMESZ)
-				erk_usage("%s: the name at rate %g is too long",
-				    names[cvvar], rates[r]);
+				erk_usage("%s: the name at rate %s is too long",
+				    names[cvvar], num_str(rates[r], b1));
 		}
 		acc[r] = cheb_acc_new(&m, folds ? folds : cvvar >= 0 ?
 		    LAG_CV_FOLDS : 1, cvblock, nth, err, sizeof(err));

@@ -19,6 +19,7 @@
 #include "hysfit.h"
 #include "ident.h"
 #include "ident_hb.h"
+#include "num.h"
 #include "util.h"
 
 static int	opt_duct(int, const char *);
@@ -657,14 +658,15 @@ run_rheometer(int argc, char **argv)
 	struct erk e;
 	const char *s;
 	double E, rate, stress;
+	char b1[NUM_BUFSZ], b2[NUM_BUFSZ];
 	size_t len, g;
 
 	erk_init(&e, &rspec, argc, argv);
 	if (e.argi < argc)
 		erk_usage("unexpected argument '%s'", argv[e.argi]);
 	if (rate_min > rate_max)
-		erk_usage("--rate-min %g is above --rate-max %g", rate_min,
-		    rate_max);
+		erk_usage("--rate-min %s is above --rate-max %s",
+		    num_str(rate_min, b1), num_str(rate_max, b2));
 	if (bycol) {
 		rpar[R_GROUP].colname = bycol;
 		rpar[R_GROUP].flags |= PAR_USED | PAR_REQUIRED;

@@ -428,6 +428,7 @@ get_var(struct erk *e, int d)
 static int
 out_of_bounds(struct erk *e, const double *vars)
 {
+	char lo[NUM_BUFSZ], hi[NUM_BUFSZ];
 	double x;
 	int d;
 
@@ -440,9 +441,9 @@ out_of_bounds(struct erk *e, const double *vars)
 		if (!(x >= model.lo[d] && x <= model.hi[d]))
 			break;
 	}
-	erk_fail(e, &par[vpar[d]], "%s%soutside the model's bounds [%g, %g]",
-	    islag[d] ? model.name[d] : "", islag[d] ? " " : "", model.lo[d],
-	    model.hi[d]);
+	erk_fail(e, &par[vpar[d]], "%s%soutside the model's bounds [%s, %s]",
+	    islag[d] ? model.name[d] : "", islag[d] ? " " : "",
+	    num_str(model.lo[d], lo), num_str(model.hi[d], hi));
 	return 1;
 }
 

@@ -545,6 +545,13 @@ slow:
 	return snprintf(buf, NUM_BUFSZ, "%.*g", prec, x);
 }
 
+const char *
+num_str(double x, char *buf)
+{
+	num_format(x, buf);
+	return buf;
+}
+
 double
 num_no_minus0(double x)
 {

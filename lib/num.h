@@ -33,6 +33,8 @@ int	num_parse(const char *s, size_t len, double *out);
  * "1.2345678901234568e+17").  NaN -> "nan", "inf", "-inf", "0", "-0".
  */
 int	num_format(double x, char *buf);
+/* num_format into buf, returning buf: for messages, "%s" of num_str */
+const char *num_str(double x, char *buf);
 
 /*
  * x rounded to prec significant digits (clamped to 1..17): exactly
