@@ -350,8 +350,8 @@ apply_lists(struct erk *e)
 
 				buf[0] = '\0';
 				for (i = 0; i < e->spec->npar && n < 400; i++)
-					n += snprintf(buf + n, sizeof(buf) -
-					    (size_t)n, "%s%s", i ? ", " : "",
+					n = (int)list_add(buf, sizeof(buf),
+					    (size_t)n, i == 0,
 					    e->spec->par[i].name);
 				const char *pn[MAXOPTS], *near;
 
@@ -787,8 +787,7 @@ column_list(const struct erk *e, char *buf, size_t size)
 
 	buf[0] = '\0';
 	for (i = 0; i < e->nnames && n + 80 < size; i++)
-		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
-		    e->names[i]);
+		n = list_add(buf, size, n, i == 0, e->names[i]);
 	if (i < e->nnames)
 		snprintf(buf + n, size - n, ", ...");
 	return buf;
