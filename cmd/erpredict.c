@@ -614,7 +614,7 @@ write_summary(struct erk *e)
 			erk_str(e, 0, glabels.s[i]);
 		erk_count(e, 1 - off, g->n);
 		erk_num(e, 2 - off, sqrt(g->sse / g->n));
-		erk_num(e, 3 - off, sqrt(g->sse / g->sff));
+		erk_num(e, 3 - off, cheb_rel_rms(g->sse, g->sff));
 		erk_num(e, 4 - off, g->maxabs);
 		erk_count(e, 5 - off, g->clamped);
 		erk_row(e);
