@@ -384,8 +384,10 @@ get_damper(struct erk *e, struct damper *d)
 	if (erk_failed(e))
 		return -1;
 	if (!odd_count(n)) {
-		erk_fail(e, &par[P_PLATES], "must be an odd whole number: %g",
-		    n);
+		char b[NUM_BUFSZ];
+
+		erk_fail(e, &par[P_PLATES], "must be an odd whole number: %s",
+		    num_str(n, b));
 		return -1;
 	}
 	d->plates = (int)n;
@@ -531,9 +533,10 @@ run_loops(struct erk *e)
 				    info.ncross, info.ncross == 1 ? "" : "s", n);
 			else if (info.head || info.tail)
 				warnx("%zu complete cycle%s; left out the "
-				    "partial cycles before t = %g and after t "
-				    "= %g", nc, nc == 1 ? "" : "s",
-				    info.t_first, info.t_last);
+				    "partial cycles before t = %s and after t "
+				    "= %s", nc, nc == 1 ? "" : "s",
+				    num_str(info.t_first, b1),
+				    num_str(info.t_last, b2));
 		} else if (nc == 0) {
 			nnone++;
 			where[0] = '\0';
