@@ -9,6 +9,7 @@
  * in lib/cheb.c; this file reads options and records.
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +20,7 @@
 #include "erk.h"
 #include "lagvar.h"
 #include "num.h"
+#include "opt.h"
 #include "progress.h"
 #include "util.h"
 
@@ -108,7 +110,7 @@ static const char options_help[] =
 "                        10,20,50,100,200,500,1000)\n";
 
 static int	opt(int, const char *);
-static void	declare(int, char **);
+static size_t	declare(const char *const *);
 static void	run_merge(int, char **);
 static int	default_threads(void);
 static char	**split(const char *, int *);
@@ -130,7 +132,10 @@ static void	write_model(const struct cheb_sums *);
 static void	write_cv(struct erk *, const struct cheb_sums *, int);
 static void	sum_progress(double, double);
 
-static const struct erk_spec spec_template = {
+/* the options that choose the quantities: see declare() */
+static const int early[] = { OPT_VARS, OPT_TARGET, OPT_INVERSE, 0 };
+
+static const struct erk_spec spec = {
 	"erfit",
 	"usage: erfit --vars LIST --degree LIST [options] < records > model\n"
 	"       erfit --vars LIST --degree LIST --cv K [options] < records\n"
@@ -144,23 +149,21 @@ static const struct erk_spec spec_template = {
 	options_help, par, 0, longopts, "o:", opt
 };
 
+static const char *const methods[] = {
+	[CHEB_LSQ] = "lsq", [CHEB_SHEPARD] = "shepard"
+};
+
 static int
 opt(int c, const char *arg)
 {
 	switch (c) {
 	case OPT_VARS:
 	case OPT_TARGET:
-		return 0;	/* read before the options (prescan) */
 	case OPT_INVERSE:
-		inverse = 1;
-		return 0;
+		return 0;	/* read by declare() */
 	case OPT_METHOD:
-		if (strcmp(arg, "lsq") == 0)
-			method = CHEB_LSQ;
-		else if (strcmp(arg, "shepard") == 0)
-			method = CHEB_SHEPARD;
-		else
-			erk_usage("--method: lsq or shepard, not '%s'", arg);
+		method = erk_keyword("--method", arg, methods, LEN(methods),
+		    NULL);
 		return 0;
 	case OPT_DEGREE:
 		parse_degrees(arg);
@@ -176,9 +179,8 @@ opt(int c, const char *arg)
 			erk_usage("--power: an even number, not %d", power);
 		return 0;
 	case OPT_RIDGE:
-		ridge = erk_parse_option_number("--ridge", arg);
-		if (!(ridge >= 0) || !isfinite(ridge))
-			erk_usage("--ridge: a number >= 0, not '%s'", arg);
+		ridge = erk_option_real("--ridge", arg, 0, DBL_MAX,
+		    "a number >= 0");
 		return 0;
 	case OPT_BOUNDS:
 		bounds_arg = arg;
@@ -215,25 +217,15 @@ opt(int c, const char *arg)
 	return -1;
 }
 
-/* a comma-separated list */
+/* a comma-separated list; a comma inside lag(u,100) separates nothing */
 static char **
 split(const char *s, int *n)
 {
-	char **v = NULL, *c;
-	const char *p = s;
-	size_t len;
+	size_t k;
+	char **v = opt_split(s, OPT_PARENS, &k);
 
-	for (*n = 0;; p = c + 1) {
-		/* a comma inside parentheses, lag(u,100), is not a separator */
-		len = lagvar_item(p);
-		c = p[len] == ',' ? (char *)p + len : NULL;
-		v = xrealloc(v, (size_t)(*n + 1) * sizeof(*v));
-		v[*n] = xmalloc(len + 1);
-		memcpy(v[*n], p, len);
-		v[(*n)++][len] = '\0';
-		if (!c)
-			return v;
-	}
+	*n = (int)k;
+	return v;
 }
 
 static void
@@ -345,10 +337,8 @@ parse_rates(const char *arg)
 	if (n > MAXRATE)
 		erk_usage("--lag-rates: at most %d rates", MAXRATE);
 	for (i = 0; i < n; i++) {
-		rates[i] = erk_parse_option_number("--lag-rates", v[i]);
-		if (!(rates[i] > 0) || !isfinite(rates[i]))
-			erk_usage("--lag-rates: rates > 0 (1/s), not '%s'",
-			    v[i]);
+		rates[i] = erk_option_real("--lag-rates", v[i], DBL_TRUE_MIN,
+		    DBL_MAX, "rates > 0 (1/s)");
 		free(v[i]);
 	}
 	free(v);
@@ -424,23 +414,27 @@ prepare(void)
 		erk_usage("--cv writes its table to standard output, not -o");
 }
 
-/* The quantities this run reads: parameters named by --vars, --target. */
-static void
-declare(int argc, char **argv)
+/*
+ * The quantities this run reads: parameters named by --vars, --target
+ * (val[] of early[]); from scratch each time (see erk_init_early).
+ */
+static size_t
+declare(const char *const *val)
 {
-	const char *vars;
+	const char *vars = val[0];
 	char **v;
 	int d, i;
 
-	vars = erk_prescan(argc, argv, NULL, "--vars");
-	target = erk_prescan(argc, argv, NULL, "--target");
-	for (i = 1; i < argc && target == NULL; i++)
-		if (strcmp(argv[i], "--inverse") == 0)
-			target = "E";
-	if (target == NULL)
-		target = "f";
+	for (d = 0; d < nnames; d++)
+		free(names[d]);
+	npar = 0;
+	nnames = nlag = 0;
+	cvvar = derive = p_t = p_x = -1;
+	memset(islag, 0, sizeof(islag));
+	inverse = val[2] != NULL;
+	target = val[1] ? val[1] : inverse ? "E" : "f";
 	if (vars == NULL)
-		return;
+		return npar;
 	v = split(vars, &nnames);
 	if (nnames > CHEB_MAXVAR)
 		erk_usage("--vars: at most %d variables", CHEB_MAXVAR);
@@ -473,6 +467,7 @@ declare(int argc, char **argv)
 	if (nlag)
 		p_t = erk_param_add(par, &npar, MAXPAR,
 		    "t", 0, "time, for the lagged variables");
+	return npar;
 }
 
 /* Variable d is lag(COL,RATE): it reads COL (and t). */
@@ -535,7 +530,6 @@ default_threads(void)
 int
 main(int argc, char **argv)
 {
-	struct erk_spec spec = spec_template;
 	struct cheb_sums sums[MAXRATE];
 	struct cheb_acc *acc[MAXRATE];
 	struct cheb_model m;
@@ -544,11 +538,8 @@ main(int argc, char **argv)
 	FILE *fp;
 	int r, nacc, best = 0, nth;
 
-	progname = "erfit";
-	declare(argc, argv);
-	spec.npar = npar;
 	cheb_model_init(&setup_m);
-	erk_init(&e, &spec, argc, argv);
+	erk_init_early(&e, &spec, early, declare, argc, argv);
 	if (merge) {
 		run_merge(argc - e.argi, argv + e.argi);
 		return 0;

@@ -9,6 +9,7 @@
  * Reads records, writes rows of results (readonly mode of erk.h).
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +21,7 @@
 #include "ident.h"
 #include "ident_hb.h"
 #include "num.h"
+#include "opt.h"
 #include "util.h"
 
 static int	opt_duct(int, const char *);
@@ -47,6 +49,56 @@ static const char modes_usage[] =
 "       erident device [options] < records\n"
 "       erident hysteresis --control COL [options] < records\n"
 "       erident MODE --help";
+
+static void
+modes_help(void)
+{
+	printf("%s\n\nIdentify material and device parameters from records "
+	    "(Gavin 1994,\nappendix B.3 and chapter VI):\n"
+	    "  duct       tau_y and eta from windows of U, Q, dpdx records\n"
+	    "  rheometer  Bingham fits of flow curves per field; tau_y = "
+	    "alpha E^beta\n"
+	    "  device     Coulomb + viscous model f = fy sgn(v) + c v + "
+	    "f_offset per field\n"
+	    "  hysteresis Bouc-Wen or Spencer model with the control's lag\n"
+	    "\nEvery mode takes the common options of erkit(7): --csv, --tsv, "
+	    "-d,\n--ocsv, --otsv, --names, --map, --unit, -p/--precision,\n"
+	    "-k/--keep-going, --replace, -h/--help, --version.\n"
+	    "'erident MODE --help' lists the options of a mode.  See "
+	    "erident(1) and\nerkit(7).\n", modes_usage);
+}
+
+int
+main(int argc, char **argv)
+{
+	progname = "erident";
+	if (argc >= 2 && strcmp(argv[1], "duct") == 0)
+		return run_duct(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "rheometer") == 0)
+		return run_rheometer(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "device") == 0)
+		return run_device(argc - 1, argv + 1);
+	if (argc >= 2 && strcmp(argv[1], "hysteresis") == 0)
+		return run_hysteresis(argc - 1, argv + 1);
+	if (argc >= 2 && (strcmp(argv[1], "-h") == 0 ||
+	    strcmp(argv[1], "--help") == 0)) {
+		modes_help();
+		if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout)) {
+			warnx("write error");
+			return 1;
+		}
+		return 0;
+	}
+	if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
+		printf("erident (erkit) %s\n", ERKIT_VERSION);
+		return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+	}
+	if (argc < 2)
+		erk_usage("a mode is needed: duct, rheometer, device or "
+		    "hysteresis");
+	erk_usage("unknown mode '%s': duct, rheometer, device or hysteresis",
+	    argv[1]);
+}
 
 /* ---- duct ---- */
 
@@ -118,7 +170,118 @@ static size_t wlen;
 static long wskip;	/* records to pass over before the next window */
 static int have_t;
 
-/* ---- rheometer ---- */
+static const char *const duct_methods[] = {
+	[DUCT_EXACT] = "exact", [DUCT_GAVIN] = "gavin", [DUCT_DRIFT] = "drift"
+};
+
+static int
+opt_duct(int c, const char *arg)
+{
+	switch (c) {
+	case OPT_WINDOW:
+		window = erk_parse_option_count("--window", arg, 1, 100000000);
+		return 0;
+	case OPT_STEP:
+		step = erk_parse_option_count("--step", arg, 1, 100000000);
+		return 0;
+	case OPT_METHOD:
+		method = erk_keyword("--method", arg, duct_methods,
+		    LEN(duct_methods), "exact, drift or gavin");
+		return 0;
+	}
+	return -1;
+}
+
+static int
+run_duct(int argc, char **argv)
+{
+	struct erk e;
+	struct duct_rec x;
+	long pending = 0;	/* records read since the last window */
+
+	erk_init(&e, &dspec, argc, argv);
+	if (e.argi < argc)
+		erk_usage("unexpected argument '%s'", argv[e.argi]);
+	if (step == 0)
+		step = window;
+	e.readonly = 1;
+	if (!erk_open(&e))
+		return erk_close(&e);
+	have_t = erk_have(&dpar[D_T]);
+	if (!have_t)
+		dnames[DO_TF] = dnames[DO_TL] = NULL;
+	erk_columns(&e, dnames, NDO);
+	wrec = xmalloc((size_t)window * sizeof(*wrec));
+	wnum = xmalloc((size_t)window * sizeof(*wnum));
+	wt = xmalloc((size_t)window * sizeof(*wt));
+	while (erk_next(&e)) {
+		x.U = erk_get(&e, &dpar[D_U]);
+		x.Q = erk_get(&e, &dpar[D_Q]);
+		x.dpdx = erk_get(&e, &dpar[D_DPDX]);
+		x.h = erk_get(&e, &dpar[D_H]);
+		x.b = erk_get(&e, &dpar[D_B]);
+		if (have_t)
+			wt[wlen] = erk_get(&e, &dpar[D_T]);
+		if (erk_failed(&e) || wskip > 0) {
+			if (!erk_failed(&e))
+				wskip--;
+			erk_emit(&e);	/* a bad one stops us, or is skipped */
+			continue;
+		}
+		wrec[wlen] = x;
+		wnum[wlen] = e.nrec;
+		wlen++;
+		pending++;
+		erk_emit(&e);
+		if (wlen == (size_t)window) {
+			duct_window(&e, wlen);
+			pending = 0;
+		}
+	}
+	/* the records no window has covered yet: a last, shorter one */
+	if (pending > 0 && wlen > 0)
+		duct_window(&e, wlen);
+	free(wrec);
+	free(wnum);
+	free(wt);
+	return erk_close(&e);
+}
+
+/* Fit the n records in the window, write its row, move on by --step. */
+static void
+duct_window(struct erk *e, size_t n)
+{
+	struct duct_fit f;
+	size_t k;
+
+	duct_fit(wrec, n, method, &f);
+	erk_count(e, DO_IF, wnum[0]);
+	erk_count(e, DO_IL, wnum[n - 1]);
+	if (have_t) {
+		erk_num(e, DO_TF, wt[0]);
+		erk_num(e, DO_TL, wt[n - 1]);
+	}
+	erk_num_or_empty(e, DO_TAU, f.tau_y);
+	erk_num_or_empty(e, DO_ETA, f.eta);
+	erk_num_or_empty(e, DO_SETAU, f.se_tau_y);
+	erk_num_or_empty(e, DO_SEETA, f.se_eta);
+	erk_num_or_empty(e, DO_RMS, f.rms);
+	erk_count(e, DO_N, (long)f.nused);
+	erk_str(e, DO_STATUS, duct_status_name(f.status));
+	erk_row(e);
+	if ((size_t)step >= n) {
+		wskip = step - (long)n;
+		wlen = 0;
+		return;
+	}
+	k = (size_t)step;
+	memmove(wrec, wrec + k, (n - k) * sizeof(*wrec));
+	memmove(wnum, wnum + k, (n - k) * sizeof(*wnum));
+	memmove(wt, wt + k, (n - k) * sizeof(*wt));
+	wlen = n - k;
+}
+
+/* ---- rheometer: tables and options (its code after the groups) ---- */
 
 enum { R_E, R_RATE, R_STRESS, R_GROUP, NR };
 static struct erk_param rpar[NR] = {
@@ -218,68 +381,8 @@ static size_t ngroups;
 static struct field *fields;
 static size_t nfields;
 
-/* ---- device ---- */
-
-enum { V_V, V_F, V_E, NV };
-static struct erk_param vpar[NV] = {
-	PARAM("v", DIM_VELOCITY, PAR_USED | PAR_REQUIRED, 0, "velocity"),
-	PARAM("f", DIM_FORCE, PAR_USED | PAR_REQUIRED, 0, "force"),
-	PARAM("E", DIM_FIELD, PAR_USED, 0, "field or coil current "
-	    "(default 0: one fit)"),
-};
-
-enum { VO_E, VO_FY, VO_C, VO_OFF, VO_R2, VO_N, VO_STATUS, NVO };
-static const char *vnames[NVO] = {
-	"E", "fy", "c", "f_offset", "r2", "n", "status"
-};
-
-static double deadband;
-
-static const struct option vopts[] = {
-	{ "deadband", required_argument, NULL, OPT_DEADBAND },
-	{ NULL, 0, NULL, 0 }
-};
-
-static const struct erk_spec vspec = {
-	"erident",
-	"usage: erident device [--deadband V] [options] < records",
-	"Stanway's parametric damper model f = fy sgn(v) + c v + f_offset "
-	"(Coulomb\nfriction plus viscous damping) by least squares, one row "
-	"per value of E\n(field or coil current) in order of first "
-	"appearance.",
-	"  --deadband V          leave out the records with |v| <= V (m/s; "
-	"default 0,\n"
-	"                        which leaves out only v = 0): the "
-	"pre-yield part of\n"
-	"                        the loop, which the model does not "
-	"describe\n",
-	vpar, NV, vopts, NULL, opt_device
-};
-
-static int
-opt_duct(int c, const char *arg)
-{
-	switch (c) {
-	case OPT_WINDOW:
-		window = erk_parse_option_count("--window", arg, 1, 100000000);
-		return 0;
-	case OPT_STEP:
-		step = erk_parse_option_count("--step", arg, 1, 100000000);
-		return 0;
-	case OPT_METHOD:
-		if (strcmp(arg, "exact") == 0)
-			method = DUCT_EXACT;
-		else if (strcmp(arg, "gavin") == 0)
-			method = DUCT_GAVIN;
-		else if (strcmp(arg, "drift") == 0)
-			method = DUCT_DRIFT;
-		else
-			erk_usage("--method: exact, drift or gavin, not '%s'",
-			    arg);
-		return 0;
-	}
-	return -1;
-}
+static const char *const yields[] = { "fit", "mean" };
+static const char *const rheo_fluids[] = { "bingham", "herschel-bulkley" };
 
 static int
 opt_rheo(int c, const char *arg)
@@ -296,186 +399,21 @@ opt_rheo(int c, const char *arg)
 		return 0;
 	}
 	case OPT_YIELD:
-		if (strcmp(arg, "fit") == 0)
-			yield_mean = 0;
-		else if (strcmp(arg, "mean") == 0)
-			yield_mean = 1;
-		else
-			erk_usage("--yield: fit or mean, not '%s'", arg);
+		yield_mean = erk_keyword("--yield", arg, yields, LEN(yields),
+		    NULL);
 		return 0;
 	case OPT_POWER:
 		power_law = 1;
 		return 0;
 	case OPT_BY:
-		if (*arg == '\0')
-			erk_usage("--by: a column name");
-		bycol = arg;
+		bycol = erk_option_column("--by", arg);
 		return 0;
 	case OPT_FLUID:
-		if (strcmp(arg, "herschel-bulkley") == 0)
-			rheo_hb = 1;
-		else if (strcmp(arg, "bingham") == 0)
-			rheo_hb = 0;
-		else
-			erk_usage("--fluid: bingham or herschel-bulkley, not "
-			    "'%s'", arg);
+		rheo_hb = erk_keyword("--fluid", arg, rheo_fluids,
+		    LEN(rheo_fluids), NULL);
 		return 0;
 	}
 	return -1;
-}
-
-static int
-opt_device(int c, const char *arg)
-{
-	if (c == OPT_DEADBAND) {
-		deadband = erk_parse_option_number("--deadband", arg);
-		if (!(deadband >= 0) || !isfinite(deadband))
-			erk_usage("--deadband: a speed >= 0 (m/s), not '%s'",
-			    arg);
-		return 0;
-	}
-	return -1;
-}
-
-static void
-modes_help(void)
-{
-	printf("%s\n\nIdentify material and device parameters from records "
-	    "(Gavin 1994,\nappendix B.3 and chapter VI):\n"
-	    "  duct       tau_y and eta from windows of U, Q, dpdx records\n"
-	    "  rheometer  Bingham fits of flow curves per field; tau_y = "
-	    "alpha E^beta\n"
-	    "  device     Coulomb + viscous model f = fy sgn(v) + c v + "
-	    "f_offset per field\n"
-	    "  hysteresis Bouc-Wen or Spencer model with the control's lag\n"
-	    "\nEvery mode takes the common options of erkit(7): --csv, --tsv, "
-	    "-d,\n--ocsv, --otsv, --names, --map, --unit, -p/--precision,\n"
-	    "-k/--keep-going, --replace, -h/--help, --version.\n"
-	    "'erident MODE --help' lists the options of a mode.  See "
-	    "erident(1) and\nerkit(7).\n", modes_usage);
-}
-
-int
-main(int argc, char **argv)
-{
-	progname = "erident";
-	if (argc >= 2 && strcmp(argv[1], "duct") == 0)
-		return run_duct(argc - 1, argv + 1);
-	if (argc >= 2 && strcmp(argv[1], "rheometer") == 0)
-		return run_rheometer(argc - 1, argv + 1);
-	if (argc >= 2 && strcmp(argv[1], "device") == 0)
-		return run_device(argc - 1, argv + 1);
-	if (argc >= 2 && strcmp(argv[1], "hysteresis") == 0)
-		return run_hysteresis(argc - 1, argv + 1);
-	if (argc >= 2 && (strcmp(argv[1], "-h") == 0 ||
-	    strcmp(argv[1], "--help") == 0)) {
-		modes_help();
-		if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout)) {
-			warnx("write error");
-			return 1;
-		}
-		return 0;
-	}
-	if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
-		printf("erident (erkit) %s\n", ERKIT_VERSION);
-		return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
-	}
-	if (argc < 2)
-		erk_usage("a mode is needed: duct, rheometer, device or "
-		    "hysteresis");
-	erk_usage("unknown mode '%s': duct, rheometer, device or hysteresis",
-	    argv[1]);
-}
-
-/* ---- duct ---- */
-
-static int
-run_duct(int argc, char **argv)
-{
-	struct erk e;
-	struct duct_rec x;
-	long pending = 0;	/* records read since the last window */
-
-	erk_init(&e, &dspec, argc, argv);
-	if (e.argi < argc)
-		erk_usage("unexpected argument '%s'", argv[e.argi]);
-	if (step == 0)
-		step = window;
-	e.readonly = 1;
-	if (!erk_open(&e))
-		return erk_close(&e);
-	have_t = erk_have(&dpar[D_T]);
-	if (!have_t)
-		dnames[DO_TF] = dnames[DO_TL] = NULL;
-	erk_columns(&e, dnames, NDO);
-	wrec = xmalloc((size_t)window * sizeof(*wrec));
-	wnum = xmalloc((size_t)window * sizeof(*wnum));
-	wt = xmalloc((size_t)window * sizeof(*wt));
-	while (erk_next(&e)) {
-		x.U = erk_get(&e, &dpar[D_U]);
-		x.Q = erk_get(&e, &dpar[D_Q]);
-		x.dpdx = erk_get(&e, &dpar[D_DPDX]);
-		x.h = erk_get(&e, &dpar[D_H]);
-		x.b = erk_get(&e, &dpar[D_B]);
-		if (have_t)
-			wt[wlen] = erk_get(&e, &dpar[D_T]);
-		if (erk_failed(&e) || wskip > 0) {
-			if (!erk_failed(&e))
-				wskip--;
-			erk_emit(&e);	/* a bad one stops us, or is skipped */
-			continue;
-		}
-		wrec[wlen] = x;
-		wnum[wlen] = e.nrec;
-		wlen++;
-		pending++;
-		erk_emit(&e);
-		if (wlen == (size_t)window) {
-			duct_window(&e, wlen);
-			pending = 0;
-		}
-	}
-	/* the records no window has covered yet: a last, shorter one */
-	if (pending > 0 && wlen > 0)
-		duct_window(&e, wlen);
-	free(wrec);
-	free(wnum);
-	free(wt);
-	return erk_close(&e);
-}
-
-/* Fit the n records in the window, write its row, move on by --step. */
-static void
-duct_window(struct erk *e, size_t n)
-{
-	struct duct_fit f;
-	size_t k;
-
-	duct_fit(wrec, n, method, &f);
-	erk_count(e, DO_IF, wnum[0]);
-	erk_count(e, DO_IL, wnum[n - 1]);
-	if (have_t) {
-		erk_num(e, DO_TF, wt[0]);
-		erk_num(e, DO_TL, wt[n - 1]);
-	}
-	erk_num_or_empty(e, DO_TAU, f.tau_y);
-	erk_num_or_empty(e, DO_ETA, f.eta);
-	erk_num_or_empty(e, DO_SETAU, f.se_tau_y);
-	erk_num_or_empty(e, DO_SEETA, f.se_eta);
-	erk_num_or_empty(e, DO_RMS, f.rms);
-	erk_count(e, DO_N, (long)f.nused);
-	erk_str(e, DO_STATUS, duct_status_name(f.status));
-	erk_row(e);
-	if ((size_t)step >= n) {
-		wskip = step - (long)n;
-		wlen = 0;
-		return;
-	}
-	k = (size_t)step;
-	memmove(wrec, wrec + k, (n - k) * sizeof(*wrec));
-	memmove(wnum, wnum + k, (n - k) * sizeof(*wnum));
-	memmove(wt, wt + k, (n - k) * sizeof(*wt));
-	wlen = n - k;
 }
 
 /* ---- groups and fields (rheometer, device) ---- */
@@ -705,6 +643,53 @@ run_rheometer(int argc, char **argv)
 
 /* ---- device ---- */
 
+enum { V_V, V_F, V_E, NV };
+static struct erk_param vpar[NV] = {
+	PARAM("v", DIM_VELOCITY, PAR_USED | PAR_REQUIRED, 0, "velocity"),
+	PARAM("f", DIM_FORCE, PAR_USED | PAR_REQUIRED, 0, "force"),
+	PARAM("E", DIM_FIELD, PAR_USED, 0, "field or coil current "
+	    "(default 0: one fit)"),
+};
+
+enum { VO_E, VO_FY, VO_C, VO_OFF, VO_R2, VO_N, VO_STATUS, NVO };
+static const char *vnames[NVO] = {
+	"E", "fy", "c", "f_offset", "r2", "n", "status"
+};
+
+static double deadband;
+
+static const struct option vopts[] = {
+	{ "deadband", required_argument, NULL, OPT_DEADBAND },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct erk_spec vspec = {
+	"erident",
+	"usage: erident device [--deadband V] [options] < records",
+	"Stanway's parametric damper model f = fy sgn(v) + c v + f_offset "
+	"(Coulomb\nfriction plus viscous damping) by least squares, one row "
+	"per value of E\n(field or coil current) in order of first "
+	"appearance.",
+	"  --deadband V          leave out the records with |v| <= V (m/s; "
+	"default 0,\n"
+	"                        which leaves out only v = 0): the "
+	"pre-yield part of\n"
+	"                        the loop, which the model does not "
+	"describe\n",
+	vpar, NV, vopts, NULL, opt_device
+};
+
+static int
+opt_device(int c, const char *arg)
+{
+	if (c == OPT_DEADBAND) {
+		deadband = erk_option_real("--deadband", arg, 0, DBL_MAX,
+		    "a speed >= 0 (m/s)");
+		return 0;
+	}
+	return -1;
+}
+
 static int
 run_device(int argc, char **argv)
 {
@@ -795,6 +780,10 @@ static int hthreads = 2, hwindow = 1;
 static double hlag = NAN, hhmax;	/* hlag: NAN fit or none by rule */
 static const char *hcontrol, *hout, *hfix, *hstart, *hbound, *hvary;
 
+static size_t	hys_declare(const char *const *);
+/* the option that chooses a quantity: see hys_declare() */
+static const int hearly[] = { OPT_CONTROL, 0 };
+
 static const struct erk_spec hspec = {
 	"erident",
 	"usage: erident hysteresis --control COL|none [--model bouc-wen|spencer]"
@@ -836,20 +825,30 @@ static const struct erk_spec hspec = {
 	hpar, NHFIX, hopts, "o:", opt_hys
 };
 
+/* the control's column, a quantity unless --control none */
+static size_t
+hys_declare(const char *const *val)
+{
+	hcontrol = val[0];
+	nhpar = NHFIX;
+	h_u = -1;
+	if (hcontrol != NULL && strcmp(hcontrol, "none") != 0)
+		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
+		    PAR_REQUIRED | PAR_NOOPTION,
+		    "the control (--control)");
+	return nhpar;
+}
+
 static int
 opt_hys(int c, const char *arg)
 {
 	switch (c) {
 	case OPT_MODEL:
-		if (strcmp(arg, "bouc-wen") == 0)
-			hkind = HYS_BOUC_WEN;
-		else if (strcmp(arg, "spencer") == 0)
-			hkind = HYS_SPENCER;
-		else
-			erk_usage("--model: bouc-wen or spencer, not '%s'", arg);
+		hkind = erk_keyword("--model", arg, hys_kind_names,
+		    LEN(hys_kind_names), NULL);
 		return 0;
 	case OPT_CONTROL:
-		return 0;	/* read before the options */
+		return 0;	/* read by hys_declare() */
 	case OPT_ORDER:
 		horder = (int)erk_parse_option_count("--order", arg, 1, 2);
 		return 0;
@@ -859,10 +858,8 @@ opt_hys(int c, const char *arg)
 		else if (strcmp(arg, "fit") == 0)
 			hlag = -1;
 		else {
-			hlag = erk_parse_option_number("--lag", arg);
-			if (!(hlag > 0) || isinf(hlag))
-				erk_usage("--lag: a rate > 0 (1/s), none or "
-				    "fit, not '%s'", arg);
+			hlag = erk_option_real("--lag", arg, DBL_TRUE_MIN,
+			    DBL_MAX, "a rate > 0 (1/s), none or fit");
 		}
 		return 0;
 	case OPT_FIX:
@@ -885,9 +882,8 @@ opt_hys(int c, const char *arg)
 		hthreads = (int)erk_parse_option_count("--threads", arg, 1, 16);
 		return 0;
 	case OPT_HMAX:
-		hhmax = erk_parse_option_number("--hmax", arg);
-		if (!(hhmax > 0) || isinf(hhmax))
-			erk_usage("--hmax: a time > 0 (s), not '%s'", arg);
+		hhmax = erk_option_real("--hmax", arg, DBL_TRUE_MIN, DBL_MAX,
+		    "a time > 0 (s)");
 		return 0;
 	case OPT_VARY:
 		hvary = arg;
@@ -911,16 +907,14 @@ hys_items(struct hys_fit *F, const char *list, int what)
 {
 	const char *opt = what == 'f' ? "--fix" : what == 's' ? "--start" :
 	    "--bound";
-	char *s = xstrdup(list), *item, *save = NULL, *eq, *colon;
+	char *s = xstrdup(list), *rest = s, *item, *eq, *colon;
 	double a, b = 0;
 	int j, k;
 
-	for (item = strtok_r(s, ",", &save); item; item = strtok_r(NULL, ",",
-	    &save)) {
-		if ((eq = strchr(item, '=')) == NULL)
+	while ((item = opt_item(&rest, OPT_SKIP_EMPTY)) != NULL) {
+		if ((eq = opt_value(item)) == NULL)
 			erk_usage("%s: NAME=%s, not '%s'", opt, what == 'b' ?
 			    "LO:HI" : "VALUE", item);
-		*eq++ = '\0';
 		if (hys_coef_lookup(item, &j, &k) != 0)
 			erk_usage("%s: no coefficient '%s' (alpha, alpha_1, "
 			    "alpha_2, c0, c1, k0, k1, f0, gamma, beta, A, n, "
@@ -970,14 +964,13 @@ hys_items(struct hys_fit *F, const char *list, int what)
 static void
 hys_vary(struct hys_fit *F, const char *list, int order)
 {
-	char *s = xstrdup(list), *item, *save = NULL;
+	char *s = xstrdup(list), *rest = s, *item;
 	int j, k;
 
 	for (j = 0; j < HYS_NP; j++)
 		for (k = 1; k < 3; k++)
 			F->free[j][k] = 0;
-	for (item = strtok_r(s, ",", &save); item; item = strtok_r(NULL, ",",
-	    &save)) {
+	while ((item = opt_item(&rest, OPT_SKIP_EMPTY)) != NULL) {
 		if (hys_coef_lookup(item, &j, &k) != 0 || j < 0 || k != 0)
 			erk_usage("--vary: no parameter '%s' (alpha, c0, c1, k0, "
 			    "k1, f0, beta, A, n)", item);
@@ -996,7 +989,6 @@ hys_vary(struct hys_fit *F, const char *list, int order)
 static int
 run_hysteresis(int argc, char **argv)
 {
-	static struct erk_spec spec;
 	struct erk e;
 	struct hys_fit F;
 	struct hys_data d;
@@ -1006,14 +998,7 @@ run_hysteresis(int argc, char **argv)
 	FILE *fp;
 	int j, k, hv;
 
-	hcontrol = erk_prescan(argc, argv, NULL, "--control");
-	if (hcontrol != NULL && strcmp(hcontrol, "none") != 0)
-		h_u = erk_param_add(hpar, &nhpar, NHMAX, hcontrol,
-		    PAR_REQUIRED | PAR_NOOPTION,
-		    "the control (--control)");
-	spec = hspec;		/* e keeps a pointer to it */
-	spec.npar = nhpar;
-	erk_init(&e, &spec, argc, argv);
+	erk_init_early(&e, &hspec, hearly, hys_declare, argc, argv);
 	if (hcontrol == NULL)
 		erk_usage("--control COL is needed (or --control none)");
 	if (e.argi < argc)

@@ -19,6 +19,7 @@
 #include "hysteresis.h"
 #include "lagvar.h"
 #include "num.h"
+#include "opt.h"
 #include "util.h"
 
 #define MAXPAR	(2 * CHEB_MAXVAR + 6)
@@ -98,6 +99,7 @@ static const char options_help[] =
 "                        and the lagged control u_f too\n";
 
 static int	opt(int, const char *);
+static size_t	declare(const char *const *);
 static void	load(const char *, struct cheb_model *);
 static void	setup(void);
 static void	check_lags(void);
@@ -112,7 +114,10 @@ static void	grid(struct erk *);
 static void	add_group(const char *, size_t, double, double, int);
 static void	write_summary(struct erk *);
 
-static const struct erk_spec spec_template = {
+/* the options that choose the quantities: see declare() */
+static const int early[] = { OPT_MODEL, OPT_FORWARD, OPT_SUMMARY_BY, 0 };
+
+static const struct erk_spec spec = {
 	"erpredict",
 	"usage: erpredict -m MODEL [options] < records\n"
 	"       erpredict -m MODEL --summary[-by COL] [options] < records\n"
@@ -134,14 +139,9 @@ opt(int c, const char *arg)
 	switch (c) {
 	case OPT_MODEL:
 	case OPT_FORWARD:
+		return 0;	/* read by declare() */
 	case OPT_SUMMARY_BY:
-		/* these were read before the options (erk_prescan), which
-		   knows only their full names */
-		if (arg != (c == OPT_MODEL ? model_path : c == OPT_FORWARD ?
-		    fwd_path : summary_by))
-			erk_usage("write -m/--model, --forward and --summary-by "
-			    "in full");
-		summary |= c == OPT_SUMMARY_BY;
+		summary = 1;
 		return 0;
 	case OPT_SUMMARY:
 		summary = 1;
@@ -177,9 +177,8 @@ opt(int c, const char *arg)
 		at_list = xstrdup(arg);
 		return 0;
 	case OPT_WINDOW:
-		if (erk_whole(arg, strlen(arg), 1, 64, &n) != 0)
-			erk_usage("--window: 1 to 64 records, not '%s'", arg);
-		window = (int)n;
+		window = (int)erk_option_whole("--window", arg, 1, 64,
+		    "1 to 64 records");
 		return 0;
 	}
 	return -1;
@@ -207,7 +206,30 @@ load(const char *path, struct cheb_model *m)
 	fclose(fp);
 }
 
-/* units of the canonical names a model's variables usually have */
+/*
+ * The quantities this run reads, from the models (val[] of early[]: -m,
+ * --forward, --summary-by); from scratch each time (erk_init_early).
+ */
+static size_t
+declare(const char *const *val)
+{
+	model_path = val[0];
+	fwd_path = val[1];
+	summary_by = val[2];
+	npar = 0;
+	nlag = hysteretic = 0;
+	window = 1;
+	derive = p_target = p_t = p_x = p_group = p_lagt = p_v = p_u = -1;
+	memset(islag, 0, sizeof(islag));
+	if (model_path)
+		load(model_path, &model);
+	if (fwd_path)
+		load(fwd_path, &fwd);
+	if (model_path)
+		hysteretic ? hys_setup() : setup();
+	return npar;
+}
+
 /* The quantities this run reads. */
 static void
 setup(void)
@@ -261,24 +283,12 @@ setup(void)
 int
 main(int argc, char **argv)
 {
-	struct erk_spec spec = spec_template;
 	struct erk e;
 	char name[2][CHEB_NAMESZ + 8];
 	const char *outnames[2];
 	int d;
 
-	progname = "erpredict";
-	model_path = erk_prescan(argc, argv, "-m", "--model");
-	fwd_path = erk_prescan(argc, argv, NULL, "--forward");
-	summary_by = erk_prescan(argc, argv, NULL, "--summary-by");
-	if (model_path)
-		load(model_path, &model);
-	if (fwd_path)
-		load(fwd_path, &fwd);
-	if (model_path)
-		hysteretic ? hys_setup() : setup();
-	spec.npar = npar;
-	erk_init(&e, &spec, argc, argv);
+	erk_init_early(&e, &spec, early, declare, argc, argv);
 	if (model_path == NULL)
 		erk_usage("-m MODEL is needed");
 	if (hysteretic && (fwd_path || gridn[0] || refine || strict_bounds))
@@ -520,8 +530,7 @@ static void
 grid(struct erk *e)
 {
 	const char *names[CHEB_MAXVAR + 1];
-	char tname[CHEB_NAMESZ + 8], *item, *eq, *next;
-	size_t len;
+	char tname[CHEB_NAMESZ + 8], *rest = at_list, *item, *eq;
 	double vars[CHEB_MAXVAR];
 	int i, j, d, cl;
 
@@ -529,23 +538,17 @@ grid(struct erk *e)
 		erk_usage("--grid needs a model of two or more variables");
 	for (d = 0; d < model.nvar; d++)
 		vars[d] = 0.5 * (model.lo[d] + model.hi[d]);
-	for (item = at_list; item != NULL; item = next) {
-		/* NAME=X items, lag(u,100)=X one of them */
-		len = lagvar_item(item);
-		next = item[len] == ',' ? item + len + 1 : NULL;
-		item[len] = '\0';
-		if (len == 0)
-			continue;
-		if ((eq = strchr(item, '=')) == NULL)
+	/* NAME=X items, lag(u,100)=X one of them */
+	while ((item = opt_item(&rest, OPT_PARENS | OPT_SKIP_EMPTY)) != NULL) {
+		if ((eq = opt_value(item)) == NULL)
 			erk_usage("--at: NAME=X, not '%s'", item);
-		*eq = '\0';
 		for (d = 2; d < model.nvar; d++)
 			if (strcmp(model.name[d], item) == 0)
 				break;
 		if (d == model.nvar)
 			erk_usage("--at: '%s' is not a further variable of the "
 			    "model", item);
-		vars[d] = erk_parse_option_number("--at", eq + 1);
+		vars[d] = erk_parse_option_number("--at", eq);
 	}
 	erk_no_input(e);
 	snprintf(tname, sizeof(tname), "%s_hat", model.target);
