@@ -16,6 +16,7 @@
 
 #include "damper.h"
 #include "erk.h"
+#include "num.h"
 #include "opt.h"
 #include "util.h"
 
@@ -364,8 +365,10 @@ get_damper(struct erk *e, struct damper *d)
 	if (erk_failed(e))
 		return -1;
 	if (!odd_count(n)) {
-		erk_fail(e, &par[P_PLATES], "must be an odd whole number: %g",
-		    n);
+		char b[NUM_BUFSZ];
+
+		erk_fail(e, &par[P_PLATES], "must be an odd whole number: %s",
+		    num_str(n, b));
 		return -1;
 	}
 	d->plates = (int)n;
@@ -402,13 +405,13 @@ force_record(struct erk *e)
 	if (derive)
 		erk_num(e, O_VEL, v);
 	erk_num(e, O_V, damper_V(&d));
-	erk_num_or_empty(e, O_QI, s.Qi + 0.0);
-	erk_num(e, O_QO, s.Qo + 0.0);		/* no "-0" at rest */
-	erk_num_or_empty(e, O_DPDX, s.dpdx + 0.0);
-	erk_num_or_empty(e, O_DP, s.dpdx * d.l + 0.0);
-	erk_num(e, O_FMODEL, s.f + 0.0);
-	erk_num(e, O_FEQUAL, fe + 0.0);
-	erk_num(e, O_F0, s0.f + 0.0);
+	erk_num_or_empty(e, O_QI, num_no_minus0(s.Qi));
+	erk_num(e, O_QO, num_no_minus0(s.Qo));	/* no "-0" at rest */
+	erk_num_or_empty(e, O_DPDX, num_no_minus0(s.dpdx));
+	erk_num_or_empty(e, O_DP, num_no_minus0(s.dpdx * d.l));
+	erk_num(e, O_FMODEL, num_no_minus0(s.f));
+	erk_num(e, O_FEQUAL, num_no_minus0(fe));
+	erk_num(e, O_F0, num_no_minus0(s0.f));
 	if (r == DAMPER_STATIC) {
 		/* 0/0: with a yield stress the plug holds the plates */
 		if (d.tau_y > 0)
@@ -432,7 +435,7 @@ run_loops(struct erk *e)
 	double *t = NULL, *x = NULL, *f = NULL, tt, xx, ff;
 	size_t n = 0, cap = 0, ntest = 0, tcap = 0, nc, i, k, ncyc = 0, nnone;
 	const char *lab;
-	char where[256];
+	char where[256], b1[NUM_BUFSZ], b2[NUM_BUFSZ];
 	size_t len;
 	int newtest;
 
@@ -448,8 +451,8 @@ run_loops(struct erk *e)
 		    (strlen(tests[ntest - 1].label) != len ||
 		    memcmp(tests[ntest - 1].label, lab, len) != 0));
 		if (!erk_failed(e) && !newtest && !(tt > t[n - 1]))
-			erk_fail(e, &par[P_T], "time does not increase: %g "
-			    "after %g", tt, t[n - 1]);
+			erk_fail(e, &par[P_T], "time does not increase: %s "
+			    "after %s", num_str(tt, b1), num_str(t[n - 1], b2));
 		if (!erk_failed(e)) {
 			if (n == cap) {
 				cap = grow(cap, n + 1, 4096);
@@ -511,9 +514,10 @@ run_loops(struct erk *e)
 				    info.ncross, info.ncross == 1 ? "" : "s", n);
 			else if (info.head || info.tail)
 				warnx("%zu complete cycle%s; left out the "
-				    "partial cycles before t = %g and after t "
-				    "= %g", nc, nc == 1 ? "" : "s",
-				    info.t_first, info.t_last);
+				    "partial cycles before t = %s and after t "
+				    "= %s", nc, nc == 1 ? "" : "s",
+				    num_str(info.t_first, b1),
+				    num_str(info.t_last, b2));
 		} else if (nc == 0) {
 			nnone++;
 			where[0] = '\0';
@@ -558,8 +562,8 @@ run_generate(struct erk *e)
 		if (damper_motion_at(&motion, i, &t, &x, &v, &E) != 0)
 			die("bad motion parameters");
 		erk_num(e, G_T, t);
-		erk_num(e, G_X, x + 0.0);
-		erk_num(e, G_V, v + 0.0);
+		erk_num(e, G_X, num_no_minus0(x));
+		erk_num(e, G_V, num_no_minus0(v));
 		erk_num(e, G_E, E);
 		erk_row(e);
 	}

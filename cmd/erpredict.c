@@ -20,7 +20,6 @@
 #include "lagvar.h"
 #include "num.h"
 #include "opt.h"
-#include "roots.h"
 #include "util.h"
 
 #define MAXPAR	(2 * CHEB_MAXVAR + 6)
@@ -112,14 +111,6 @@ static void	predict_hys(struct erk *);
 static int	out_of_bounds(struct erk *, const double *);
 static void	inverse(struct erk *);
 static void	grid(struct erk *);
-static double	force_gap(double, void *);
-
-/* |f| of the forward model at field E, less the wanted |f| */
-struct gap {
-	double *fv;	/* the forward model's variables at this motion */
-	int fe;		/* which of them is the field */
-	double fw;	/* the wanted |f| */
-};
 static void	add_group(const char *, size_t, double, double, int);
 static void	write_summary(struct erk *);
 
@@ -447,6 +438,7 @@ get_var(struct erk *e, int d)
 static int
 out_of_bounds(struct erk *e, const double *vars)
 {
+	char lo[NUM_BUFSZ], hi[NUM_BUFSZ];
 	double x;
 	int d;
 
@@ -459,9 +451,9 @@ out_of_bounds(struct erk *e, const double *vars)
 		if (!(x >= model.lo[d] && x <= model.hi[d]))
 			break;
 	}
-	erk_fail(e, &par[vpar[d]], "%s%soutside the model's bounds [%g, %g]",
-	    islag[d] ? model.name[d] : "", islag[d] ? " " : "", model.lo[d],
-	    model.hi[d]);
+	erk_fail(e, &par[vpar[d]], "%s%soutside the model's bounds [%s, %s]",
+	    islag[d] ? model.name[d] : "", islag[d] ? " " : "",
+	    num_str(model.lo[d], lo), num_str(model.hi[d], hi));
 	return 1;
 }
 
@@ -502,9 +494,8 @@ predict(struct erk *e)
 static void
 inverse(struct erk *e)
 {
-	double iv[CHEB_MAXVAR], fv[CHEB_MAXVAR], E, flo, fhi, fw;
-	int d, fe = -1, cl, reachable;
-	const char *status = "none";
+	double iv[CHEB_MAXVAR], fv[CHEB_MAXVAR], E, fw;
+	int d, fe = -1, cl, status;
 
 	for (d = 0; d < model.nvar; d++)
 		iv[d] = get_var(e, d);
@@ -527,54 +518,11 @@ inverse(struct erk *e)
 	E = cheb_eval(&model, iv, &cl);
 	if (cl && out_of_bounds(e, iv))
 		return;
-	reachable = fe >= 0 && !isnan(fw);
-	if (reachable) {
-		fv[fe] = emin;
-		flo = fabs(cheb_eval(&fwd, fv, &cl));
-		fv[fe] = emax;
-		fhi = fabs(cheb_eval(&fwd, fv, &cl));
-		if (cl && out_of_bounds(e, iv))
-			return;
-		if (fw <= flo) {
-			E = emin;
-			status = "emin";
-			reachable = 0;
-		} else if (fw >= fhi) {
-			E = emax;
-			status = "emax";
-			reachable = 0;
-		}
-	}
-	if (refine && reachable) {
-		/* |f(emin)| < |f| < |f(emax)|: a root is bracketed, whatever
-		   the inverse model said */
-		struct gap g = { fv, fe, fw };
-		double x;
-
-		if (root_brent_fab(force_gap, &g, emin, flo - fw, emax,
-		    fhi - fw, 0, 200, &x) == ROOT_OK)
-			E = x;
-		else
-			status = "no-root";
-	} else if (strcmp(status, "none") == 0 && E < emin) {
-		E = emin;
-		status = "emin";
-	} else if (strcmp(status, "none") == 0 && E > emax) {
-		E = emax;
-		status = "emax";
-	}
+	E = cheb_field(&fwd, fv, fe, fw, E, emin, emax, refine, &status, &cl);
+	if (cl && out_of_bounds(e, iv))
+		return;
 	erk_num(e, 0, E);
-	erk_str(e, 1, status);
-}
-
-static double
-force_gap(double E, void *arg)
-{
-	struct gap *g = arg;
-	int cl;
-
-	g->fv[g->fe] = E;
-	return fabs(cheb_eval(&fwd, g->fv, &cl)) - g->fw;
+	erk_str(e, 1, cheb_field_names[status]);
 }
 
 /* The model on a grid over the bounds of its first two variables. */
@@ -627,37 +575,25 @@ grid(struct erk *e)
 
 /* Error sums per group, in the order the groups first appear. */
 struct group {
-	char *label;
-	size_t len;
 	double n, sse, sff, maxabs, clamped;
 };
 static struct group *groups;
-static size_t ngroups, last;
+static struct labels glabels;
 
 static void
 add_group(const char *label, size_t len, double f, double y, int clamped)
 {
 	struct group *g;
 	double r = f - y;
+	size_t i;
+	int added;
 
-	if (last >= ngroups || groups[last].len != len ||
-	    memcmp(groups[last].label, label, len) != 0) {
-		for (last = 0; last < ngroups; last++)
-			if (groups[last].len == len &&
-			    memcmp(groups[last].label, label, len) == 0)
-				break;
-		if (last == ngroups) {
-			groups = xrealloc(groups, (ngroups + 1) *
-			    sizeof(*groups));
-			g = &groups[ngroups++];
-			memset(g, 0, sizeof(*g));
-			g->label = xmalloc(len + 1);
-			memcpy(g->label, label, len);
-			g->label[len] = '\0';
-			g->len = len;
-		}
+	i = labels_index(&glabels, label, len, &added);
+	if (added) {
+		groups = xrealloc(groups, glabels.n * sizeof(*groups));
+		memset(&groups[i], 0, sizeof(groups[i]));
 	}
-	g = &groups[last];
+	g = &groups[i];
 	g->n++;
 	g->sse += r * r;
 	g->sff += f * f;
@@ -674,19 +610,19 @@ write_summary(struct erk *e)
 	size_t i, off = summary_by ? 0 : 1;
 
 	erk_columns(e, names + off, 6 - off);
-	for (i = 0; i < ngroups; i++) {
+	for (i = 0; i < glabels.n; i++) {
 		struct group *g = &groups[i];
 
 		if (summary_by)
-			erk_str(e, 0, g->label);
+			erk_str(e, 0, glabels.s[i]);
 		erk_count(e, 1 - off, g->n);
 		erk_num(e, 2 - off, sqrt(g->sse / g->n));
-		erk_num(e, 3 - off, sqrt(g->sse / g->sff));
+		erk_num(e, 3 - off, cheb_rel_rms(g->sse, g->sff));
 		erk_num(e, 4 - off, g->maxabs);
 		erk_count(e, 5 - off, g->clamped);
 		erk_row(e);
-		free(g->label);
 	}
+	labels_free(&glabels);
 	free(groups);
 }
 

@@ -312,8 +312,7 @@ column_list(const struct erk *e, char *buf, size_t size)
 
 	buf[0] = '\0';
 	for (i = 0; i < e->nnames && n + 80 < size; i++)
-		n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
-		    e->names[i]);
+		n = list_add(buf, size, n, i == 0, e->names[i]);
 	if (i < e->nnames)
 		snprintf(buf + n, size - n, ", ...");
 	return buf;

@@ -516,8 +516,8 @@ apply_lists(struct erk *e)
 
 				buf[0] = '\0';
 				for (i = 0; i < e->impl.spec.npar && n < 400; i++)
-					n += snprintf(buf + n, sizeof(buf) -
-					    (size_t)n, "%s%s", i ? ", " : "",
+					n = (int)list_add(buf, sizeof(buf),
+					    (size_t)n, i == 0,
 					    e->impl.spec.par[i].name);
 				const char *pn[MAXOPTS], *near;
 

@@ -33,6 +33,8 @@ int	num_parse(const char *s, size_t len, double *out);
  * "1.2345678901234568e+17").  NaN -> "nan", "inf", "-inf", "0", "-0".
  */
 int	num_format(double x, char *buf);
+/* num_format into buf, returning buf: for messages, "%s" of num_str */
+const char *num_str(double x, char *buf);
 
 /*
  * x rounded to prec significant digits (clamped to 1..17): exactly
@@ -42,5 +44,12 @@ int	num_format(double x, char *buf);
  * (slower, exact) snprintf route.
  */
 int	num_format_prec(double x, int prec, char *buf);
+
+/*
+ * x, except +0 for -0 (x + 0.0): for a quantity printed that is 0 at
+ * rest and would otherwise print "-0" there (a flow or force of a
+ * negative velocity that vanishes).
+ */
+double	num_no_minus0(double x);
 
 #endif
