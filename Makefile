@@ -140,11 +140,21 @@ uninstall:
 		$(DESTDIR)$(MANPREFIX)/man1/$$p.1; done
 	rm -f $(DESTDIR)$(MANPREFIX)/man7/erkit.7
 
+# The static analyser: cppcheck over lib/ and cmd/, clean on main and run
+# by CI.  A finding that is not a fault is silenced where it stands, by a
+# "cppcheck-suppress" comment that says why.  (gcc -fanalyzer, tried too,
+# found the three faults fixed with this target, but gcc 12's analyzer
+# also reports paths that cannot happen, so it is not run.)
+lint: $(B)/gen/pow5_tables.h
+	cppcheck -q --std=c11 --enable=warning,portability --inline-suppr \
+	    --error-exitcode=1 -D_POSIX_C_SOURCE=200809L -Ilib -I$(B)/gen \
+	    lib cmd
+
 clean:
 	rm -rf obj obj-san bin report demo-out
 
 .PHONY: all bin-links build-tests run-tests check check-all bench demo report install \
-	install-man \
+	install-man lint \
 	uninstall clean
 
 # ---- Hardening (issue 10): fuzzing and the stress test -------------------

@@ -925,7 +925,7 @@ write_summary(struct erk *e, struct run *r, struct run *ref)
 		erk_num(e, 2, r->tl);
 		erk_str(e, 3, "");
 		if (ref) {
-			if (er[k] != 0 && k < 5)
+			if (k < 5 && er[k] != 0)
 				erk_num(e, 4, ev[k] / er[k]);
 			else
 				erk_str(e, 4, "");

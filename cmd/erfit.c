@@ -253,7 +253,7 @@ parse_ints(const char *o, const char *arg, int *out, int lo, int hi)
 static void
 parse_degrees(const char *arg)
 {
-	int lo[CHEB_MAXVAR], hi[CHEB_MAXVAR], n, i, k, steps = 1;
+	int lo[CHEB_MAXVAR] = { 0 }, hi[CHEB_MAXVAR] = { 0 }, n, i, k, steps = 1;
 	char **v, *colon;
 
 	v = split(arg, &n);
@@ -679,7 +679,7 @@ in_bounds(struct erk *e, int d, double *x)
 static void
 read_records(struct erk *e, struct cheb_acc **acc, int nacc)
 {
-	double x[CHEB_MAXVAR], xcv[MAXRATE], y;
+	double x[CHEB_MAXVAR] = { 0 }, xcv[MAXRATE] = { 0 }, y;
 	int d, r, derived = 0, cl, clr[MAXRATE];
 
 	if (derive >= 0 && !erk_have(&par[vpar[derive]])) {
@@ -850,7 +850,8 @@ write_cv(struct erk *e, const struct cheb_sums *s, int nacc)
 			for (p = name[d]; *p; p++)
 				if (*p == '(' || *p == ',')
 					*p = '_';
-			*strchr(name[d], ')') = '\0';
+			if ((p = strchr(name[d], ')')) != NULL)
+				*p = '\0';	/* (cut off in a long name) */
 		}
 		cols[d] = name[d];
 	}

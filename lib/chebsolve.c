@@ -147,6 +147,7 @@ gram_entry(const struct cheb_sums *s, const struct dd *mom, const int *i,
 	}
 	for (mask = 0; mask < nmask; mask++) {
 		for (d = 0, off = 0; d < nvar; d++)
+			/* cppcheck-suppress uninitvar ; set above for d < nvar */
 			off += mask >> d & 1 ? minus[d] : plus[d];
 		sum = dd_add(sum, mom[off]);
 	}

@@ -268,7 +268,7 @@ cheb_work_new(const struct cheb_sums *s)
 {
 	const struct cheb_model *m = &s->m;
 	struct cheb_work *w = xmalloc(sizeof(*w));
-	int d, p, blen[CHEB_MAXVAR];
+	int d, p, blen[CHEB_MAXVAR] = { 0 };
 	size_t big;
 
 	memset(w, 0, sizeof(*w));

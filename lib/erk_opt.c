@@ -406,7 +406,8 @@ erk_init_early(struct erk *e, const struct erk_spec *spec, const int *early,
 	/* a closed pipe downstream ends us quietly, whatever we inherited */
 	signal(SIGPIPE, SIG_DFL);
 
-	lo = decl ? declare(e, early, decl, argc, argv) : build_table(sp);
+	lo = decl && early ? declare(e, early, decl, argc, argv) :
+	    build_table(sp);
 	optind = 0;	/* from the start, whatever declare() read */
 	opterr = 0;	/* our messages name the option and say what to try */
 	while ((c = getopt_long(argc, argv, so, lo, NULL)) != -1) {

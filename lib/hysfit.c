@@ -735,6 +735,7 @@ hys_fit_run(const struct hys_data *d, struct hys_fit *F, char *err,
 		return -1;
 	}
 	if ((nseg = segments(d, &seg)) == 0) {
+		free(seg);
 		snprintf(err, esz, "out of memory");
 		return -1;
 	}

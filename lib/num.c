@@ -248,8 +248,13 @@ d2d(uint64_t mant, uint32_t ex)
 		i = -e2 - (int32_t)q;
 		k = pow5bits(i) - POW5_BITCOUNT;
 		j = (int32_t)q - k;
+		/* i = -e2 - q >= 0, since q <= log10pow5(-e2) <= -e2 (cppcheck
+		   takes the test q <= 1 below to mean i may be -1) */
+		/* cppcheck-suppress negativeIndex */
 		vr = mulshift64(mv, pow5_split[i], j);
+		/* cppcheck-suppress negativeIndex */
 		vp = mulshift64(mv + 2, pow5_split[i], j);
+		/* cppcheck-suppress negativeIndex */
 		vm = mulshift64(mv - 1 - mmshift, pow5_split[i], j);
 		if (q <= 1) {
 			/* mv has >= 2 trailing zero bits, mp one, mm one iff

@@ -74,10 +74,10 @@ struct st_damper {
 	double eta;		/* lag rate, 1/s (INFINITY: none) */
 };
 
-/* one damper's force and state rates at drift d, velocity dd, command u;
- * *out set when a model's box was left (SD_CHEB) */
-double	st_damper_force(const struct st_damper *, const double *s, double d,
-	    double dd, double u, double *ds, int *out);
+/* one damper's force and state rates at drift x, drift velocity v,
+ * command u; *out set when a model's box was left (SD_CHEB) */
+double	st_damper_force(const struct st_damper *, const double *s, double x,
+	    double v, double u, double *ds, int *out);
 
 #define ST_NDS	2		/* states per damper */
 
