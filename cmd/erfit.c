@@ -149,10 +149,6 @@ static const struct erk_spec spec = {
 	options_help, par, 0, longopts, "o:", opt
 };
 
-static const char *const methods[] = {
-	[CHEB_LSQ] = "lsq", [CHEB_SHEPARD] = "shepard"
-};
-
 static int
 opt(int c, const char *arg)
 {
@@ -162,7 +158,7 @@ opt(int c, const char *arg)
 	case OPT_INVERSE:
 		return 0;	/* read by declare() */
 	case OPT_METHOD:
-		method = erk_keyword("--method", arg, methods, LEN(methods),
+		method = erk_keyword("--method", arg, cheb_method_name, CHEB_NMETHOD,
 		    NULL);
 		return 0;
 	case OPT_DEGREE:

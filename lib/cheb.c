@@ -13,6 +13,10 @@
 
 #define PI		3.14159265358979323846
 
+const char *const cheb_method_name[CHEB_NMETHOD] = {
+	[CHEB_LSQ] = "lsq", [CHEB_SHEPARD] = "shepard"
+};
+
 /*
  * The basis
  */

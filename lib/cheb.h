@@ -42,7 +42,9 @@
 #define CHEB_BLOCK	1024	/* records summed together (the sums do not
 				   depend on the number of threads) */
 
-enum cheb_method { CHEB_LSQ, CHEB_SHEPARD };
+enum cheb_method { CHEB_LSQ, CHEB_SHEPARD, CHEB_NMETHOD };
+/* their names, in model files and erfit --method */
+extern const char *const cheb_method_name[CHEB_NMETHOD];
 
 struct cheb_model {
 	int nvar;

@@ -16,6 +16,7 @@
 #include "lagvar.h"
 #include "linalg.h"
 #include "num.h"
+#include "opt.h"
 #include "util.h"
 
 #define MAXTOK		(CHEB_MAXVAR + 8)
@@ -87,8 +88,7 @@ put_header(FILE *f, const struct cheb_model *m, const char *kind)
 	fputs("\n# degree", f);
 	for (d = 0; d < m->nvar; d++)
 		fprintf(f, " %d", m->deg[d]);
-	fprintf(f, "\n# method %s\n", m->method == CHEB_SHEPARD ? "shepard" :
-	    "lsq");
+	fprintf(f, "\n# method %s\n", cheb_method_name[m->method]);
 	if (m->method == CHEB_SHEPARD) {
 		fputs("# nodes", f);
 		for (d = 0; d < m->nvar; d++)
@@ -412,11 +412,8 @@ h_method(const struct lines *l, int n, const struct hkey *k,
     struct cheb_model *m, char *err, size_t esz)
 {
 	(void)k;
-	if (n == 1 && strcmp(l->tok[2], "lsq") == 0)
-		m->method = CHEB_LSQ;
-	else if (n == 1 && strcmp(l->tok[2], "shepard") == 0)
-		m->method = CHEB_SHEPARD;
-	else
+	if (n != 1 || (m->method = opt_index(l->tok[2], cheb_method_name,
+	    CHEB_NMETHOD)) < 0)
 		return lerr(err, esz, l, "method: lsq or shepard");
 	return 0;
 }
