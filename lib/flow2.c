@@ -18,6 +18,9 @@
 #define RES_DONE	4e-16
 /* when Newton stalls below this, the rounding floor has been reached */
 #define RES_STALL	1e-13
+/* from a point verified to this, the last Newton step is taken without
+ * evaluating its end: its error is of the order of the square of this */
+#define RES_LAST	1e-12
 
 struct nest {
 	flow2_fn fn;
@@ -130,6 +133,11 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 		d1 = (-e.F2 * e.J[0][0] + e.F1 * e.J[1][0]) / det;
 		if (!(isfinite(d0) && isfinite(d1)))
 			goto nested;
+		if (r <= RES_LAST) {
+			x0 += d0;
+			x1 += d1;
+			goto done;
+		}
 		ok = 0;
 		for (lam = 1, k = 0; k < 40; k++, lam *= 0.5) {
 			if (fn(x0 + lam * d0, x1 + lam * d1, &en, arg) != 0)
@@ -154,6 +162,7 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 			break;
 	}
 	if (r <= RES_STALL) {
+done:
 		*p = x0;
 		*th = x1;
 		*ev = e;
