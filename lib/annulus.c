@@ -152,7 +152,7 @@ static double	rho(double, double, double, double);
 static int	pick(double);
 static double	pw(double, double);
 static void	acc_zero(struct acc *);
-static void	sig_node(const struct geo *, int, double, double, double,
+static inline void sig_node(const struct geo *, int, double, double, double,
 		    double *);
 static void	gl_sigma(const struct geo *, int, double, double, double,
 		    double *, int);
@@ -293,7 +293,7 @@ acc_zero(struct acc *A)
  * One node sigma = tau_y + t of a layer: adds wt times r/S, (ro^2 - r^2)
  * r/S and their derivatives in p' and C at fixed sigma into v[0..6).
  */
-static void
+static inline void
 sig_node(const struct geo *g, int outer, double t, double wt, double s,
     double *v)
 {
