@@ -506,7 +506,7 @@ slit_record(struct erk *e, int *warned)
 		s.tau_y = x;
 		break;
 	case S_Q:
-		r = slit_solve_Q(&s, dpdx, &x, &st);
+		r = slit_state_at(&s, dpdx, &st, &x);
 		/* a flow of rounding size against the wall's own b h U / 2
 		   is zero (and leaves P, T, V, A undefined, not huge) */
 		if (fabs(x) <= 1e-13 * fabs(s.b * s.h * s.U))

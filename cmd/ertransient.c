@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "damper.h"
 #include "erk.h"
 #include "num.h"
 #include "transient.h"
@@ -362,14 +363,16 @@ main(int argc, char **argv)
 static double
 get_tau_y(struct erk *e)
 {
-	double E;
+	double E, alpha;
 
 	if (erk_have(&par[P_TAU_Y]))
 		return erk_get(e, &par[P_TAU_Y]);
 	if (!erk_have(&par[P_E]))
 		return 0;
+	/* in this order: the first bad field is the one reported */
 	E = erk_get(e, &par[P_E]);
-	return erk_get(e, &par[P_ALPHA]) * pow(E, erk_get(e, &par[P_BETA]));
+	alpha = erk_get(e, &par[P_ALPHA]);
+	return damper_tau_y_power(alpha, erk_get(e, &par[P_BETA]), E);
 }
 
 /*

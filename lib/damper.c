@@ -214,7 +214,6 @@ split_root(const struct damper *d, double v, struct damper_state *st)
 	struct split_arg a;
 	struct slit_state si, so;
 	double lo, hi, glo, ghi, p, qi, qo, hmin, step;
-	int k;
 
 	a.in.U = 0;
 	a.out.U = v;
@@ -239,13 +238,9 @@ split_root(const struct damper *d, double v, struct damper_state *st)
 	} else {
 		hi = lo + step;
 		ghi = split_g(hi, &a);
-		for (k = 0; ghi < 0 && k < 60; k++) {
-			step *= 2;
-			lo = hi;
-			glo = ghi;
-			hi = lo + step;
-			ghi = split_g(hi, &a);
-		}
+		if (ghi < 0)	/* steps doubling from 2 step */
+			root_widen(split_g, &a, &lo, &glo, &hi, &ghi, 1,
+			    2 * step, 2, 60);
 	}
 	if (root_brent_fab(split_g, &a, lo, glo, hi, ghi, 0, 200, &p) !=
 	    ROOT_OK)

@@ -591,7 +591,7 @@ hb_solve_K(const struct hb_slit *s, double Q, double dpdx, double *K,
 	struct pctx pc;
 	struct hb_slit w = *s;
 	double p, U, q, S, sig, Q0, sc, Q1, lo, hi, flo, fhi, x;
-	int e, d0, n;
+	int e, d0;
 
 	*K = NAN;
 	w.K = 1;
@@ -635,20 +635,15 @@ hb_solve_K(const struct hb_slit *s, double Q, double dpdx, double *K,
 		x = pow(Q1 / q, s->n);
 	} else {
 		pc.Q = q;
+		/* q_of_lnK() is NaN once pc.bad, which ends a march */
 		lo = hi = 0;
 		flo = fhi = q_of_lnK(0, &pc);
-		for (n = 0; n < 400 && fhi > 0 && !pc.bad; n++) {
-			lo = hi;
-			flo = fhi;
-			hi += 1.4;
-			fhi = q_of_lnK(hi, &pc);
-		}
-		for (n = 0; n < 400 && flo < 0 && !pc.bad; n++) {
-			hi = lo;
-			fhi = flo;
-			lo -= 1.4;
-			flo = q_of_lnK(lo, &pc);
-		}
+		if (fhi > 0)
+			root_widen(q_of_lnK, &pc, &lo, &flo, &hi, &fhi, 1, 1.4,
+			    1, 400);
+		if (flo < 0)
+			root_widen(q_of_lnK, &pc, &hi, &fhi, &lo, &flo, 1, -1.4,
+			    1, 400);
 		if (pc.bad || root_brent_fab(q_of_lnK, &pc, lo, flo, hi, fhi,
 		    0, 200, &x) != ROOT_OK || pc.bad)
 			return SLIT_ENOCONV;

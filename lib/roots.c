@@ -21,6 +21,24 @@ samesign(double u, double v)
 }
 
 int
+root_widen(double (*f)(double, void *), void *arg, double *a, double *fa,
+    double *b, double *fb, double mul, double add, double grow, int maxn)
+{
+	int n, pos = *fb > 0;
+
+	if (!(*fb > 0 || *fb < 0))
+		return ROOT_OK;
+	for (n = 0; n < maxn && (pos ? *fb > 0 : *fb < 0); n++) {
+		*a = *b;
+		*fa = *fb;
+		*b = mul * *b + add;
+		*fb = f(*b, arg);
+		add *= grow;
+	}
+	return (pos ? *fb > 0 : *fb < 0) ? ROOT_NOBRACKET : ROOT_OK;
+}
+
+int
 root_brent(double (*f)(double, void *), void *arg, double a, double b,
     double xtol, int maxiter, double *x)
 {

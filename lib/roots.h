@@ -29,4 +29,17 @@ int	root_brent_fab(double (*f)(double, void *), void *arg, double a,
 	    double fa, double b, double fb, double xtol, int maxiter,
 	    double *x);
 
+/*
+ * The widening of a bracket before root_brent_fab(): from the point *b,
+ * where f = *fb is of one strict sign, steps x -> mul x + add (add -> grow
+ * add after each step) for as long as f keeps that sign, at most maxn
+ * steps; *a and *fa get the point before the last.  So [*a, *b] brackets
+ * a root, unless f kept its sign (ROOT_NOBRACKET) or the start had none (f
+ * zero or NaN: nothing is done, ROOT_OK).  mul = 1 is an additive march,
+ * add = 0 a geometric one.
+ */
+int	root_widen(double (*f)(double, void *), void *arg, double *a,
+	    double *fa, double *b, double *fb, double mul, double add,
+	    double grow, int maxn);
+
 #endif

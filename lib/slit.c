@@ -95,6 +95,7 @@ struct eval_arg {
 	struct slit sl;
 	double dpdx;	/* for the tau_y and eta inverses */
 	double Q;
+	double *x;	/* the unknown in sl: &sl.tau_y or &sl.eta */
 };
 
 static int	bad_slit(const struct slit *);
@@ -108,10 +109,9 @@ static int	forward(const struct prob *, struct slit_state *);
 static int	forward_fast(const struct prob *, struct slit_state *);
 static int	forward_brent(const struct prob *, struct slit_state *);
 static double	eval_Q_of_dpdx(double, void *);
-static int	wrong_sign(const struct slit *, double, double, int *);
-static int	too_high(int, double);
-static double	eval_Q_of_tau_y(double, void *);
-static double	eval_Q_of_eta(double, void *);
+static int	inverse_start(const struct slit *, double, double, int *,
+		    double *, double *, double *);
+static double	eval_Q_of_x(double, void *);
 static void	maxerr_add(struct maxerr *, double, double, double);
 static void	upper_layer(const struct slit *, const struct slit_state *,
 		    double, double *, double *, double *);
@@ -288,13 +288,6 @@ slit_state_at(const struct slit *sl, double dpdx, struct slit_state *st,
 		return SLIT_EDOMAIN;
 	flow_at(sl, dpdx, st, Q);
 	return SLIT_OK;
-}
-
-int
-slit_solve_Q(const struct slit *sl, double dpdx, double *Q,
-    struct slit_state *st)
-{
-	return slit_state_at(sl, dpdx, st, Q);
 }
 
 /*
@@ -577,7 +570,6 @@ forward_brent(const struct prob *pb, struct slit_state *st)
 	const struct slit *sl = pb->sl;
 	struct eval_arg ea;
 	double D, kk, lo, hi, flo, fhi, p, Q;
-	int n;
 
 	ea.sl = *sl;
 	ea.Q = pb->Q;
@@ -597,13 +589,9 @@ forward_brent(const struct prob *pb, struct slit_state *st)
 		lo = 0;
 		flo = eval_Q_of_dpdx(lo, &ea);
 	}
-	for (n = 0; n < 200 && flo != 0 && fhi != 0 &&
-	    (flo > 0) == (fhi > 0); n++) {
-		lo = hi;
-		flo = fhi;
-		hi *= 2;
-		fhi = eval_Q_of_dpdx(hi, &ea);
-	}
+	if (flo != 0 && fhi != 0 && (flo > 0) == (fhi > 0))
+		root_widen(eval_Q_of_dpdx, &ea, &lo, &flo, &hi, &fhi, 2, 0, 1,
+		    200);
 	if (root_brent_fab(eval_Q_of_dpdx, &ea, lo, flo, hi, fhi, 0, 200,
 	    &p) != ROOT_OK)
 		return SLIT_ENOCONV;
@@ -994,16 +982,10 @@ slit_quintic(double P, double T, double V)
 	    T * V * V * P * P / (3 * A * A);
 }
 
-/*
- * The inverses' first test: a pressure gradient pushing against the flow
- * it must drive, D = Q - b h U/2 (p' always has the sign of D), is too
- * low whatever the unknown.  D = 0 to within TOL_MATCH is left to the
- * callers; there the orientation is +x (a negative p' is too low).
- */
-static int
-wrong_sign(const struct slit *sl, double Q, double dpdx, int *d0)
+int
+slit_wrong_sign(double Q, double S, double dpdx, int *d0)
 {
-	double S = 0.5 * sl->b * sl->h * sl->U, D = Q - S;
+	double D = Q - S;
 
 	*d0 = fabs(D) <= TOL_MATCH * (fabs(Q) + fabs(S));
 	if (!*d0 && !(dpdx * D > 0))
@@ -1011,21 +993,40 @@ wrong_sign(const struct slit *sl, double Q, double dpdx, int *d0)
 	return SLIT_OK;
 }
 
-/* "too strong", or "too low" for p' < 0 when D = 0 */
-static int
-too_high(int d0, double dpdx)
+int
+slit_too_high(int d0, double dpdx)
 {
 	return d0 && dpdx < 0 ? SLIT_ELOW : SLIT_EHIGH;
 }
 
+/*
+ * What both inverses do first: slit_wrong_sign(), then the frame mirrored
+ * to p' >= 0: *p = |p'|, and U and Q of that frame.  SLIT_OK or SLIT_ELOW.
+ */
+static int
+inverse_start(const struct slit *sl, double Q, double dpdx, int *d0,
+    double *p, double *U, double *q)
+{
+	int e;
+
+	if ((e = slit_wrong_sign(Q, 0.5 * sl->b * sl->h * sl->U, dpdx, d0)) !=
+	    SLIT_OK)
+		return e;
+	*p = fabs(dpdx);
+	*U = dpdx < 0 ? -sl->U : sl->U;
+	*q = dpdx < 0 ? -Q : Q;
+	return SLIT_OK;
+}
+
+/* Q(x) - Q with the unknown x (tau_y or eta) set in the slit */
 static double
-eval_Q_of_tau_y(double ty, void *v)
+eval_Q_of_x(double x, void *v)
 {
 	struct eval_arg *ea = v;
 	struct slit_state st;
 	double Q;
 
-	ea->sl.tau_y = ty;
+	*ea->x = x;
 	flow_at(&ea->sl, ea->dpdx, &st, &Q);
 	return Q - ea->Q;
 }
@@ -1051,11 +1052,8 @@ slit_solve_tau_y(const struct slit *sl, double Q, double dpdx,
 	w.tau_y = 0;
 	if (bad_slit(&w) || !isfinite(Q) || !isfinite(dpdx))
 		return SLIT_EDOMAIN;
-	if ((e = wrong_sign(sl, Q, dpdx, &d0)) != SLIT_OK)
+	if ((e = inverse_start(sl, Q, dpdx, &d0, &p, &U, &q)) != SLIT_OK)
 		return e;
-	p = fabs(dpdx);
-	U = dpdx < 0 ? -sl->U : sl->U;
-	q = dpdx < 0 ? -Q : Q;
 	S = 0.5 * b * h * U;
 	QN = S + p * b * h * h * h / (12 * eta);
 	sc = TOL_MATCH * (fabs(S) + fabs(QN - S) + fabs(q));
@@ -1064,7 +1062,7 @@ slit_solve_tau_y(const struct slit *sl, double Q, double dpdx,
 		if (q > QN + sc)
 			return SLIT_ELOW;
 		if (q < QN - sc)
-			return too_high(d0, dpdx);
+			return slit_too_high(d0, dpdx);
 		*tau_y = 0;
 		flow_at(&w, dpdx, st, &Qc);
 		return SLIT_ENOTUNIQUE;
@@ -1080,7 +1078,7 @@ slit_solve_tau_y(const struct slit *sl, double Q, double dpdx,
 	ts = p * (h - a) / 2;
 	Qinf = U >= 0 ? b * U * (h - a / 3) : b * a * U / 3;
 	if (q < Qinf - sc)
-		return too_high(d0, dpdx);
+		return slit_too_high(d0, dpdx);
 	if (q <= Qinf + sc) {
 		*tau_y = w.tau_y = ts;
 		flow_at(&w, dpdx, st, &Qc);
@@ -1096,25 +1094,14 @@ slit_solve_tau_y(const struct slit *sl, double Q, double dpdx,
 		ea.sl.U = U;
 		ea.dpdx = p;
 		ea.Q = q;
-		if (root_brent(eval_Q_of_tau_y, &ea, 0, ts, 0, 200, &ty) !=
+		ea.x = &ea.sl.tau_y;
+		if (root_brent(eval_Q_of_x, &ea, 0, ts, 0, 200, &ty) !=
 		    ROOT_OK)
 			return SLIT_ENOCONV;
 	}
 	*tau_y = w.tau_y = ty;
 	flow_at(&w, dpdx, st, &Qc);
 	return SLIT_OK;
-}
-
-static double
-eval_Q_of_eta(double eta, void *v)
-{
-	struct eval_arg *ea = v;
-	struct slit_state st;
-	double Q;
-
-	ea->sl.eta = eta;
-	flow_at(&ea->sl, ea->dpdx, &st, &Q);
-	return Q - ea->Q;
 }
 
 /*
@@ -1132,24 +1119,21 @@ slit_solve_eta(const struct slit *sl, double Q, double dpdx, double *eta,
 	struct eval_arg ea;
 	double p, U, q, h = sl->h, b = sl->b, ty = sl->tau_y, S, sig, Q0;
 	double lo, hi, flo, fhi, x, a, Qc, sc;
-	int n, e, d0;
+	int e, d0;
 
 	*eta = NAN;
 	w.eta = 1;
 	if (bad_slit(&w) || !isfinite(Q) || !isfinite(dpdx))
 		return SLIT_EDOMAIN;
-	if ((e = wrong_sign(sl, Q, dpdx, &d0)) != SLIT_OK)
+	if ((e = inverse_start(sl, Q, dpdx, &d0, &p, &U, &q)) != SLIT_OK)
 		return e;
-	p = fabs(dpdx);
-	U = dpdx < 0 ? -sl->U : sl->U;
-	q = dpdx < 0 ? -Q : Q;
 	S = 0.5 * b * h * U;
 	if (p == 0) {
 		sc = TOL_MATCH * (fabs(S) + fabs(q));
 		if (q > S + sc)
 			return SLIT_ELOW;
 		if (q < S - sc)
-			return too_high(d0, dpdx);
+			return slit_too_high(d0, dpdx);
 		flow_at(&w, dpdx, st, &Qc);
 		return SLIT_ENOTUNIQUE;
 	}
@@ -1162,7 +1146,7 @@ slit_solve_eta(const struct slit *sl, double Q, double dpdx, double *eta,
 	if (q >= Q0)
 		return SLIT_ELOW;
 	if (q <= S)
-		return too_high(d0, dpdx);
+		return slit_too_high(d0, dpdx);
 	if (U == 0) {
 		/* symmetric layers a = Sig/2 around a plug 2 tau_y/p':
 		 * Q = (b p'/eta)(2a^3/3 + a^2 tau_y/p') */
@@ -1173,23 +1157,20 @@ slit_solve_eta(const struct slit *sl, double Q, double dpdx, double *eta,
 		ea.sl.U = U;
 		ea.dpdx = p;
 		ea.Q = q;
+		ea.x = &ea.sl.eta;
 		/* f(eta) = Q(eta) - Q falls; the Newtonian eta gives
 		 * f <= 0, so step down until f >= 0 */
 		hi = p * b * h * h * h / (12 * (q - S));
-		fhi = eval_Q_of_eta(hi, &ea);
-		for (n = 0; n < 400 && fhi > 0; n++) {
-			hi *= 4;
-			fhi = eval_Q_of_eta(hi, &ea);
-		}
+		fhi = eval_Q_of_x(hi, &ea);
+		if (fhi > 0)
+			root_widen(eval_Q_of_x, &ea, &lo, &flo, &hi, &fhi, 4,
+			    0, 1, 400);
 		lo = hi;
 		flo = fhi;
-		for (n = 0; n < 1200 && flo < 0; n++) {
-			hi = lo;
-			fhi = flo;
-			lo /= 4;
-			flo = eval_Q_of_eta(lo, &ea);
-		}
-		if (root_brent_fab(eval_Q_of_eta, &ea, lo, flo, hi, fhi, 0,
+		if (flo < 0)
+			root_widen(eval_Q_of_x, &ea, &hi, &fhi, &lo, &flo,
+			    0.25, 0, 1, 1200);
+		if (root_brent_fab(eval_Q_of_x, &ea, lo, flo, hi, fhi, 0,
 		    200, &x) != ROOT_OK)
 			return SLIT_ENOCONV;
 	}

@@ -134,9 +134,17 @@ int	slit_dpdx_brent(const struct slit *, double Q, struct slit_state *);
 int	slit_state_at(const struct slit *, double dpdx, struct slit_state *,
 	    double *Q);
 
-/* the same, argument order of the other inverses */
-int	slit_solve_Q(const struct slit *, double dpdx, double *Q,
-	    struct slit_state *);
+/*
+ * The inverses' first test, shared with hb.h and annulus.h: a pressure
+ * gradient pushing against the flow it must drive, D = Q - S with S =
+ * b h U/2 (p' always has the sign of D), is too low whatever the unknown:
+ * SLIT_ELOW, else SLIT_OK.  *d0 says whether D = 0 to within 1e-12, which
+ * is left to the callers; there the orientation is +x (a negative p' is
+ * too low): slit_too_high() is the "too strong" code of that convention,
+ * SLIT_EHIGH, or SLIT_ELOW for p' < 0 when D = 0.
+ */
+int	slit_wrong_sign(double Q, double S, double dpdx, int *d0);
+int	slit_too_high(int d0, double dpdx);
 
 /*
  * The inverses below judge a measured p' against the flow it must drive,

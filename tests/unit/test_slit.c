@@ -857,7 +857,7 @@ test_inverses(void)
 			r.Q = 1e-5;
 		CHECK(slit_dpdx(&r.sl, r.Q, &st) == SLIT_OK);
 		/* Q from p' */
-		CHECK(slit_solve_Q(&r.sl, st.dpdx, &Q, &si) == SLIT_OK);
+		CHECK(slit_state_at(&r.sl, st.dpdx, &si, &Q) == SLIT_OK);
 		CHECK_MSG(fabs(Q - r.Q) <= 1e-11 * (fabs(r.Q) + r.sl.b *
 		    r.sl.h * fabs(r.sl.U)), "Q %.17g from p', want %.17g", Q,
 		    r.Q);
