@@ -177,6 +177,8 @@ static int	at_p(struct annulus *, double, double, struct annulus_state *,
 static double	q_of(double, void *);
 static int	scan_roots(struct pctx *, const double *, int, double,
 		    double *);
+static int	scan_solve(const struct annulus *, double, double, int,
+		    const double *, int, double *);
 static double	stress_scale(const struct annulus *, double, double);
 static double	gamma_at(const struct annulus *, double, double, double);
 static double	cx_rm2(const struct annulus *);
@@ -972,6 +974,39 @@ stress_scale(const struct annulus *a, double p, double K)
 }
 
 /*
+ * The inverse for tau_y (lnK = 0) or K: scan_roots() over the grid x[0..nx)
+ * of the unknown (its value, or ln K), the codes of a negative p' turned
+ * to its own sense.  *root is the least root found.
+ */
+static int
+scan_solve(const struct annulus *a, double Q, double dpdx, int lnK,
+    const double *x, int nx, double *root)
+{
+	struct pctx pc;
+	double sc;
+	int e;
+
+	pc.a = *a;
+	if (lnK)
+		pc.a.K = 1;
+	else
+		pc.a.tau_y = 0;
+	if (bad_ann(&pc.a) || !isfinite(Q) || !isfinite(dpdx) ||
+	    rules(&pc.a) != 0)
+		return SLIT_EDOMAIN;
+	pc.dpdx = dpdx;
+	pc.Q = Q;
+	pc.bad = 0;
+	pc.lnK = lnK;
+	sc = TOL_MATCH * (fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) *
+	    fabs(a->U));
+	e = scan_roots(&pc, x, nx, sc, root);
+	if (dpdx < 0 && (e == SLIT_ELOW || e == SLIT_EHIGH))
+		e = e == SLIT_ELOW ? SLIT_EHIGH : SLIT_ELOW;
+	return e;
+}
+
+/*
  * tau_y from Q and p': scan_roots() over 0 and a geometric grid of
  * yield stresses (factors of 2 about the flow's stress scale).
  */
@@ -979,29 +1014,15 @@ int
 annulus_solve_tau_y(struct annulus *a, double Q, double dpdx, double *tau_y,
     struct annulus_state *st)
 {
-	struct pctx pc;
-	double x[SCAN_MAX], t0, sc, Qd, r;
+	double x[SCAN_MAX], t0, Qd, r;
 	int i, nx = 0, e;
 
 	*tau_y = NAN;
-	pc.a = *a;
-	pc.a.tau_y = 0;
-	if (bad_ann(&pc.a) || !isfinite(Q) || !isfinite(dpdx) ||
-	    rules(&pc.a) != 0)
-		return SLIT_EDOMAIN;
-	pc.dpdx = dpdx;
-	pc.Q = Q;
-	pc.bad = 0;
-	pc.lnK = 0;
 	t0 = stress_scale(a, dpdx, a->K);
 	x[nx++] = 0;
 	for (i = -40; i <= 12; i++)
 		x[nx++] = t0 * pow(2, i);
-	sc = TOL_MATCH * (fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) *
-	    fabs(a->U));
-	e = scan_roots(&pc, x, nx, sc, &r);
-	if (dpdx < 0 && (e == SLIT_ELOW || e == SLIT_EHIGH))
-		e = e == SLIT_ELOW ? SLIT_EHIGH : SLIT_ELOW;
+	e = scan_solve(a, Q, dpdx, 0, x, nx, &r);
 	if (e != SLIT_OK && e != SLIT_ENOTUNIQUE)
 		return e;
 	*tau_y = a->tau_y = r;
@@ -1017,20 +1038,10 @@ int
 annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
     struct annulus_state *st)
 {
-	struct pctx pc;
-	double x[SCAN_MAX], g, k0, sc, Qd, r;
+	double x[SCAN_MAX], g, k0, Qd, r;
 	int i, nx = 0, e;
 
 	*K = NAN;
-	pc.a = *a;
-	pc.a.K = 1;
-	if (bad_ann(&pc.a) || !isfinite(Q) || !isfinite(dpdx) ||
-	    rules(&pc.a) != 0)
-		return SLIT_EDOMAIN;
-	pc.dpdx = dpdx;
-	pc.Q = Q;
-	pc.bad = 0;
-	pc.lnK = 1;
 	/* the consistency whose stress at the nominal shear rate is the
 	 * pressure's over the gap */
 	g = fabs(Q) / (PI * (a->ro + a->ri) * (a->ro - a->ri) * (a->ro -
@@ -1041,11 +1052,7 @@ annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
 		k0 = 1;
 	for (i = -30; i <= 30; i++)
 		x[nx++] = log(k0) + i * 1.3862943611198906;
-	sc = TOL_MATCH * (fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) *
-	    fabs(a->U));
-	e = scan_roots(&pc, x, nx, sc, &r);
-	if (dpdx < 0 && (e == SLIT_ELOW || e == SLIT_EHIGH))
-		e = e == SLIT_ELOW ? SLIT_EHIGH : SLIT_ELOW;
+	e = scan_solve(a, Q, dpdx, 1, x, nx, &r);
 	if (e != SLIT_OK && e != SLIT_ENOTUNIQUE)
 		return e;
 	*K = a->K = exp(r);

@@ -67,6 +67,7 @@ struct pctx {
 	double dpdx, Q;
 	double th;		/* warm start of the inner solve */
 	int bad;
+	int lnK;		/* the unknown: ln K, else tau_y */
 };
 
 static int	bad_hb(const struct hb_slit *);
@@ -78,9 +79,9 @@ static void	mkstate(const struct hb_slit *, double, double,
 static void	no_flow(const struct hb_slit *, double, struct hb_state *);
 static int	at_p(const struct hb_slit *, double, double, struct hb_state *,
 		    double *, double *);
-static double	q_of_ty(double, void *);
-static double	q_of_lnK(double, void *);
-static int	wrong_sign(const struct hb_slit *, double, double, int *);
+static double	q_of(double, void *);
+static int	inverse_start(const struct hb_slit *, double, double, int,
+		    int *, double *, struct pctx *);
 
 double
 hb_e1(double m, double x)
@@ -453,25 +454,46 @@ hb_solve_Q(const struct hb_slit *s, double dpdx, double *Q,
 	return SLIT_OK;
 }
 
+/*
+ * What both inverses do first: the domain of w (the slit with the unknown
+ * set to a harmless value), slit_wrong_sign(), and the problem in the
+ * frame mirrored to p' >= 0 in *pc (p' = |dpdx|, its U), *q the flow rate
+ * in that frame.  SLIT_OK, SLIT_EDOMAIN or SLIT_ELOW.
+ */
 static int
-wrong_sign(const struct hb_slit *s, double Q, double dpdx, int *d0)
+inverse_start(const struct hb_slit *w, double Q, double dpdx, int lnK,
+    int *d0, double *q, struct pctx *pc)
 {
-	double S = 0.5 * s->b * s->h * s->U, D = Q - S;
+	int e;
 
-	*d0 = fabs(D) <= TOL_MATCH * (fabs(Q) + fabs(S));
-	if (!*d0 && !(dpdx * D > 0))
-		return SLIT_ELOW;
+	if (bad_hb(w) || !isfinite(Q) || !isfinite(dpdx))
+		return SLIT_EDOMAIN;
+	if ((e = slit_wrong_sign(Q, 0.5 * w->b * w->h * w->U, dpdx, d0)) !=
+	    SLIT_OK)
+		return e;
+	pc->s = *w;
+	pc->s.U = dpdx < 0 ? -w->U : w->U;
+	pc->dpdx = fabs(dpdx);
+	pc->Q = 0;
+	pc->th = NAN;
+	pc->bad = 0;
+	pc->lnK = lnK;
+	*q = dpdx < 0 ? -Q : Q;
 	return SLIT_OK;
 }
 
+/* Q(x) - Q at the measured p', x = ln K or tau_y */
 static double
-q_of_ty(double ty, void *v)
+q_of(double x, void *v)
 {
 	struct pctx *pc = v;
 	struct hb_state st;
 	double Q, th;
 
-	pc->s.tau_y = ty;
+	if (pc->lnK)
+		pc->s.K = exp(x);
+	else
+		pc->s.tau_y = x;
 	if (at_p(&pc->s, pc->dpdx, pc->th, &st, &Q, &th) != 0) {
 		pc->bad = 1;
 		return NAN;
@@ -494,27 +516,17 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	struct pctx pc;
 	struct hb_slit w = *s;
 	double p, U, q, c, k, a, Uc, ts, Q0, Qinf, sc, S, ty, f0, f1;
-	int e, d0, m;
+	int e, d0;
 
 	*tau_y = NAN;
 	w.tau_y = 0;
-	if (bad_hb(&w) || !isfinite(Q) || !isfinite(dpdx))
-		return SLIT_EDOMAIN;
-	if ((e = wrong_sign(s, Q, dpdx, &d0)) != SLIT_OK)
+	if ((e = inverse_start(&w, Q, dpdx, 0, &d0, &q, &pc)) != SLIT_OK)
 		return e;
-	m = dpdx < 0 ? -1 : 1;
-	p = fabs(dpdx);
-	U = m * s->U;
-	q = m * Q;
+	p = pc.dpdx;
+	U = pc.s.U;
 	c = 1 / s->n;
 	S = 0.5 * s->b * s->h * U;
-	pc.s = w;
-	pc.s.U = U;
-	pc.dpdx = p;
-	pc.Q = 0;
-	pc.th = NAN;
-	pc.bad = 0;
-	Q0 = q_of_ty(0, &pc);
+	Q0 = q_of(0, &pc);
 	if (pc.bad)
 		return SLIT_ENOCONV;
 	sc = TOL_MATCH * (fabs(S) + fabs(Q0 - S) + fabs(q));
@@ -524,7 +536,7 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	Uc = p == 0 ? 0 : k * pow(s->h, c + 1) / (c + 1);
 	if (p == 0 || fabs(U) >= Uc) {
 		if (q < Q0 - sc)
-			return d0 && dpdx < 0 ? SLIT_ELOW : SLIT_EHIGH;
+			return slit_too_high(d0, dpdx);
 		*tau_y = 0;
 		hb_solve_Q(&w, dpdx, &Q0, st);
 		return SLIT_ENOTUNIQUE;
@@ -543,7 +555,7 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	else
 		Qinf = 0;
 	if (q < Qinf - sc)
-		return d0 && dpdx < 0 ? SLIT_ELOW : SLIT_EHIGH;
+		return slit_too_high(d0, dpdx);
 	if (q <= Qinf + sc) {
 		*tau_y = w.tau_y = ts;
 		hb_solve_Q(&w, dpdx, &Q0, st);
@@ -553,29 +565,13 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	pc.th = NAN;
 	f0 = Q0 - q;
 	f1 = Qinf - q;
-	if (root_brent_fab(q_of_ty, &pc, 0, f0, ts, f1, 0, 200, &ty) !=
+	if (root_brent_fab(q_of, &pc, 0, f0, ts, f1, 0, 200, &ty) !=
 	    ROOT_OK || pc.bad)
 		return SLIT_ENOCONV;
 	*tau_y = w.tau_y = ty;
 	if (hb_solve_Q(&w, dpdx, &Q0, st) != SLIT_OK)
 		return SLIT_ENOCONV;
 	return SLIT_OK;
-}
-
-static double
-q_of_lnK(double lk, void *v)
-{
-	struct pctx *pc = v;
-	struct hb_state st;
-	double Q, th;
-
-	pc->s.K = exp(lk);
-	if (at_p(&pc->s, pc->dpdx, pc->th, &st, &Q, &th) != 0) {
-		pc->bad = 1;
-		return NAN;
-	}
-	pc->th = th;
-	return Q - pc->Q;
 }
 
 /*
@@ -595,20 +591,17 @@ hb_solve_K(const struct hb_slit *s, double Q, double dpdx, double *K,
 
 	*K = NAN;
 	w.K = 1;
-	if (bad_hb(&w) || !isfinite(Q) || !isfinite(dpdx))
-		return SLIT_EDOMAIN;
-	if ((e = wrong_sign(s, Q, dpdx, &d0)) != SLIT_OK)
+	if ((e = inverse_start(&w, Q, dpdx, 1, &d0, &q, &pc)) != SLIT_OK)
 		return e;
-	p = fabs(dpdx);
-	U = dpdx < 0 ? -s->U : s->U;
-	q = dpdx < 0 ? -Q : Q;
+	p = pc.dpdx;
+	U = pc.s.U;
 	S = 0.5 * s->b * s->h * U;
 	if (p == 0) {
 		sc = TOL_MATCH * (fabs(S) + fabs(q));
 		if (q > S + sc)
 			return SLIT_ELOW;
 		if (q < S - sc)
-			return d0 && dpdx < 0 ? SLIT_ELOW : SLIT_EHIGH;
+			return slit_too_high(d0, dpdx);
 		hb_solve_Q(&w, dpdx, &Q1, st);
 		return SLIT_ENOTUNIQUE;
 	}
@@ -621,30 +614,24 @@ hb_solve_K(const struct hb_slit *s, double Q, double dpdx, double *K,
 	if (q >= Q0)
 		return SLIT_ELOW;
 	if (q <= S)
-		return d0 && dpdx < 0 ? SLIT_ELOW : SLIT_EHIGH;
-	pc.s = w;
-	pc.s.U = U;
-	pc.dpdx = p;
-	pc.Q = 0;
-	pc.th = NAN;
-	pc.bad = 0;
+		return slit_too_high(d0, dpdx);
 	if (U == 0) {
-		Q1 = q_of_lnK(0, &pc);
+		Q1 = q_of(0, &pc);
 		if (pc.bad || !(Q1 > 0))
 			return SLIT_ENOCONV;
 		x = pow(Q1 / q, s->n);
 	} else {
 		pc.Q = q;
-		/* q_of_lnK() is NaN once pc.bad, which ends a march */
+		/* q_of() is NaN once pc.bad, which ends a march */
 		lo = hi = 0;
-		flo = fhi = q_of_lnK(0, &pc);
+		flo = fhi = q_of(0, &pc);
 		if (fhi > 0)
-			root_widen(q_of_lnK, &pc, &lo, &flo, &hi, &fhi, 1, 1.4,
+			root_widen(q_of, &pc, &lo, &flo, &hi, &fhi, 1, 1.4,
 			    1, 400);
 		if (flo < 0)
-			root_widen(q_of_lnK, &pc, &hi, &fhi, &lo, &flo, 1, -1.4,
+			root_widen(q_of, &pc, &hi, &fhi, &lo, &flo, 1, -1.4,
 			    1, 400);
-		if (pc.bad || root_brent_fab(q_of_lnK, &pc, lo, flo, hi, fhi,
+		if (pc.bad || root_brent_fab(q_of, &pc, lo, flo, hi, fhi,
 		    0, 200, &x) != ROOT_OK || pc.bad)
 			return SLIT_ENOCONV;
 		x = exp(x);
