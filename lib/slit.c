@@ -93,9 +93,9 @@ struct maxerr {
 
 struct eval_arg {
 	struct slit sl;
-	double dpdx;	/* for the tau_y and eta inverses */
+	double dpdx;
 	double Q;
-	double *x;	/* the unknown in sl: &sl.tau_y or &sl.eta */
+	double *x;	/* the unknown: &dpdx, &sl.tau_y or &sl.eta */
 };
 
 static int	bad_slit(const struct slit *);
@@ -108,7 +108,6 @@ static double	detached_guess(double, double, double, double);
 static int	forward(const struct prob *, struct slit_state *);
 static int	forward_fast(const struct prob *, struct slit_state *);
 static int	forward_brent(const struct prob *, struct slit_state *);
-static double	eval_Q_of_dpdx(double, void *);
 static int	inverse_start(const struct slit *, double, double, int *,
 		    double *, double *, double *);
 static double	eval_Q_of_x(double, void *);
@@ -546,17 +545,6 @@ forward_fast(const struct prob *pb, struct slit_state *st)
 	return SLIT_OK;
 }
 
-static double
-eval_Q_of_dpdx(double p, void *v)
-{
-	struct eval_arg *ea = v;
-	struct slit_state st;
-	double Q;
-
-	flow_at(&ea->sl, p, &st, &Q);
-	return Q - ea->Q;
-}
-
 /*
  * The robust path: Brent on p' for Q(p') = Q, Q(p') from the general
  * profile (monotone increasing in p').  |p'| lies between the Newtonian
@@ -573,6 +561,7 @@ forward_brent(const struct prob *pb, struct slit_state *st)
 
 	ea.sl = *sl;
 	ea.Q = pb->Q;
+	ea.x = &ea.dpdx;
 	D = pb->Q - pb->S;
 	if (D == 0) {
 		flow_at(sl, 0, st, &Q);
@@ -582,17 +571,17 @@ forward_brent(const struct prob *pb, struct slit_state *st)
 	lo = copysign(kk * fabs(D), D);
 	hi = copysign(kk * (fabs(pb->Q) + 2 * fabs(pb->S)) +
 	    3 * sl->tau_y / sl->h, D);
-	flo = eval_Q_of_dpdx(lo, &ea);
-	fhi = eval_Q_of_dpdx(hi, &ea);
+	flo = eval_Q_of_x(lo, &ea);
+	fhi = eval_Q_of_x(hi, &ea);
 	if ((flo > 0) == (D > 0) && flo != 0) {
 		/* rounding at a tiny yield stress: Q(0) = S is safe */
 		lo = 0;
-		flo = eval_Q_of_dpdx(lo, &ea);
+		flo = eval_Q_of_x(lo, &ea);
 	}
 	if (flo != 0 && fhi != 0 && (flo > 0) == (fhi > 0))
-		root_widen(eval_Q_of_dpdx, &ea, &lo, &flo, &hi, &fhi, 2, 0, 1,
+		root_widen(eval_Q_of_x, &ea, &lo, &flo, &hi, &fhi, 2, 0, 1,
 		    200);
-	if (root_brent_fab(eval_Q_of_dpdx, &ea, lo, flo, hi, fhi, 0, 200,
+	if (root_brent_fab(eval_Q_of_x, &ea, lo, flo, hi, fhi, 0, 200,
 	    &p) != ROOT_OK)
 		return SLIT_ENOCONV;
 	flow_at(sl, p, st, &Q);
@@ -1018,7 +1007,7 @@ inverse_start(const struct slit *sl, double Q, double dpdx, int *d0,
 	return SLIT_OK;
 }
 
-/* Q(x) - Q with the unknown x (tau_y or eta) set in the slit */
+/* Q(x) - Q with the unknown x (p', tau_y or eta) set */
 static double
 eval_Q_of_x(double x, void *v)
 {
