@@ -128,6 +128,18 @@ static const char options_help[] =
 "                        (columns y or r, u, tau, gamma), one gnuplot block\n"
 "                        each\n";
 
+/* a record's quantities (get_record) */
+struct flowrec {
+	double Q, dpdx, U, tau_y;
+	double visc;		/* eta, or K */
+	double n;		/* 1 for the Bingham fluid */
+	double g1, g2;		/* h and b, or ri and ro */
+};
+
+/* the profile of a solved flow at x: u, tau, gamma (put_profile) */
+typedef void profile_fn(const void *, const void *, double, double *,
+    double *, double *);
+
 static int	opt(int, const char *);
 static int	pick_name(const char *, const char *const *, size_t,
 		    const char *);
@@ -135,21 +147,25 @@ static void	use_params(void);
 static void	check_params(struct erk *);
 static double	get_tau_y(struct erk *);
 static void	dimless_record(struct erk *);
+static int	get_record(struct erk *, int *, struct flowrec *);
 static void	slit_record(struct erk *, int *);
 static void	hb_record(struct erk *, int *);
 static void	annulus_record(struct erk *);
+static double	no_rounding_flow(double, double);
 static void	fail_type(struct erk *, int, int, enum slit_type, double);
 static double	bingham_slit(const struct hb_slit *, double, double);
 static double	bingham_annulus(const struct annulus *, double, double,
 		    const struct annulus_state *, double);
 static double	wall_rate(double, double);
 static void	put_pair(struct erk *, size_t, double, double);
+static void	put_bingham(struct erk *, double, double, double);
+static void	put_flow(struct erk *, size_t, double, double, enum slit_type,
+		    double, double, double, double);
 static void	put_state(struct erk *, const struct slit *, double,
 		    const struct slit_state *, double);
-static void	put_profile(struct erk *, const struct slit *,
-		    const struct slit_state *);
-static void	solve_fail(struct erk *, int, int, const struct slit_state *,
-		    double);
+static void	put_profile(struct erk *, double, double, profile_fn *,
+		    const void *, const void *);
+static profile_fn slit_point, hb_point, annulus_point;
 
 static const struct erk_spec spec = {
 	"erflow",
@@ -472,94 +488,106 @@ dimless_record(struct erk *e)
 	}
 }
 
+/*
+ * The record's quantities for this geometry and fluid, the unknown at a
+ * neutral value (0, or 1 for eta and K); h and b, or ri and ro, in g1 and
+ * g2; n = 1 for the Bingham fluid.  0, or -1 with the record failed.
+ */
+static int
+get_record(struct erk *e, int *warned, struct flowrec *r)
+{
+	int ann = geometry == G_ANNULUS;
+
+	r->U = erk_get(e, &par[P_U]);
+	r->g1 = erk_get(e, &par[ann ? P_RI : P_H]);
+	r->g2 = erk_get(e, &par[ann ? P_RO : P_B]);
+	r->tau_y = solve == S_TAU_Y ? 0 : get_tau_y(e);
+	if (fluid == FL_HB) {
+		r->visc = solve == S_K ? 1 : erk_get(e, &par[P_K]);
+		r->n = erk_get(e, &par[P_N]);
+	} else {
+		r->visc = solve == S_ETA ? 1 : erk_get(e, &par[P_ETA]);
+		r->n = 1;
+	}
+	r->Q = solve != S_Q ? erk_get(e, &par[P_Q]) : 0;
+	r->dpdx = solve != S_DPDX ? erk_get(e, &par[P_DPDX]) : 0;
+	if (erk_failed(e))
+		return -1;
+	if (ann && !(r->g1 < r->g2)) {
+		erk_fail(e, &par[P_RI], "the inner radius must be below the "
+		    "outer: ri = %g, ro = %g", r->g1, r->g2);
+		return -1;
+	}
+	if (!(r->n >= 1e-3 && r->n <= 1e3)) {
+		erk_fail(e, &par[P_N], "flow index out of range [0.001, 1000]: "
+		    "%g", r->n);
+		return -1;
+	}
+	if (!ann && !*warned && r->g1 > 0.1 * r->g2) {
+		warnx("line %ld: h/b = %g > 0.1: the slit model needs h << b "
+		    "(said once)", erk_line(e), r->g1 / r->g2);
+		*warned = 1;
+	}
+	return 0;
+}
+
 static void
 slit_record(struct erk *e, int *warned)
 {
+	struct flowrec in;
 	struct slit s;
 	struct slit_state st;
-	double Q = 0, dpdx = 0, x = 0;
+	double Q, x = 0;
 	int r = SLIT_OK;
 
-	s.U = erk_get(e, &par[P_U]);
-	s.h = erk_get(e, &par[P_H]);
-	s.b = erk_get(e, &par[P_B]);
-	s.tau_y = solve == S_TAU_Y ? 0 : get_tau_y(e);
-	s.eta = solve == S_ETA ? 1 : erk_get(e, &par[P_ETA]);
-	if (solve != S_Q)
-		Q = erk_get(e, &par[P_Q]);
-	if (solve != S_DPDX)
-		dpdx = erk_get(e, &par[P_DPDX]);
-	if (erk_failed(e))
+	if (get_record(e, warned, &in) != 0)
 		return;
-	if (!*warned && s.h > 0.1 * s.b) {
-		warnx("line %ld: h/b = %g > 0.1: the slit model needs h << b "
-		    "(said once)", erk_line(e), s.h / s.b);
-		*warned = 1;
-	}
+	s.U = in.U;
+	s.h = in.g1;
+	s.b = in.g2;
+	s.tau_y = in.tau_y;
+	s.eta = in.visc;
+	Q = in.Q;
 	switch (solve) {
 	case S_DPDX:
 		r = slit_dpdx(&s, Q, &st);
 		x = st.dpdx;
 		break;
 	case S_TAU_Y:
-		r = slit_solve_tau_y(&s, Q, dpdx, &x, &st);
+		r = slit_solve_tau_y(&s, Q, in.dpdx, &x, &st);
 		s.tau_y = x;
 		break;
 	case S_Q:
-		r = slit_state_at(&s, dpdx, &st, &x);
-		/* a flow of rounding size against the wall's own b h U / 2
-		   is zero (and leaves P, T, V, A undefined, not huge) */
-		if (fabs(x) <= 1e-13 * fabs(s.b * s.h * s.U))
-			x = 0;
+		r = slit_state_at(&s, in.dpdx, &st, &x);
+		x = no_rounding_flow(x, s.b * s.h * s.U);
 		Q = x;
 		break;
 	case S_ETA:
-		r = slit_solve_eta(&s, Q, dpdx, &x, &st);
+		r = slit_solve_eta(&s, Q, in.dpdx, &x, &st);
 		s.eta = x;
 		break;
 	}
 	if (r != SLIT_OK) {
-		solve_fail(e, solve, r, &st, x);
+		fail_type(e, solve, r, st.type, x);
 		return;
 	}
-	if (profile)
-		put_profile(e, &s, &st);
-	else {
-		put_state(e, &s, Q, &st, x);
-		if (power_law)
-			erk_num(e, O_TAUY, s.tau_y);
+	if (profile) {
+		put_profile(e, 0, s.h, slit_point, &s, &st);
+		return;
 	}
+	put_state(e, &s, Q, &st, x);
+	if (power_law)
+		erk_num(e, O_TAUY, s.tau_y);
 }
 
-/* Why an inverse has no answer, in the terms of the record. */
-static void
-solve_fail(struct erk *e, int what, int r, const struct slit_state *st,
-    double least)
+/*
+ * A flow rate of rounding size against the wall's own flow (b h U/2, or
+ * the annulus's) is zero, and leaves P, T, V, A undefined, not huge.
+ */
+static double
+no_rounding_flow(double Q, double wall)
 {
-	const char *u = unknowns[what];
-
-	switch (r) {
-	case SLIT_ELOW:
-		erk_fail(e, NULL, "no %s fits: dpdx is too small for this "
-		    "flow", u);
-		break;
-	case SLIT_EHIGH:
-		erk_fail(e, NULL, "no %s fits: dpdx is too large for this "
-		    "flow", u);
-		break;
-	case SLIT_ENOTUNIQUE:
-		if (what == S_TAU_Y && isfinite(least))
-			erk_fail(e, NULL, "%s is not determined: dpdx does not "
-			    "depend on it in this flow (%s); any %s >= %.6g "
-			    "fits", u, slit_type_name(st->type), u, least);
-		else
-			erk_fail(e, NULL, "%s is not determined: dpdx does not "
-			    "depend on it in this flow (%s)", u,
-			    slit_type_name(st->type));
-		break;
-	default:
-		erk_fail(e, NULL, "%s", slit_strerror(r));
-	}
+	return fabs(Q) <= 1e-13 * fabs(wall) ? 0 : Q;
 }
 
 static void
@@ -569,9 +597,8 @@ put_state(struct erk *e, const struct slit *s, double Q,
 	struct slit_dimless d;
 	double Pa;
 
-	erk_num_or_empty(e, O_X, x);
-	if (erk_have(&par[P_L]))
-		erk_num_or_empty(e, O_DP, st->dpdx * erk_get(e, &par[P_L]));
+	put_flow(e, O_TYPE, x, st->dpdx, st->type, st->y1, st->y2,
+	    st->tau_w0, st->tau_wh);
 	if (slit_dimless(s, Q, st, &d) == SLIT_OK) {
 		erk_num_or_empty(e, O_P, d.P);
 		erk_num(e, O_T, d.T + 0.0);	/* no "-0" for Q < 0 */
@@ -582,25 +609,43 @@ put_state(struct erk *e, const struct slit *s, double Q,
 			erk_num(e, O_APPROXERR, Pa / d.P - 1);
 		}
 	}
-	erk_str(e, O_TYPE, slit_type_name(st->type));
-	erk_num_or_empty(e, O_Y1, st->y1);
-	erk_num_or_empty(e, O_Y2, st->y2);
-	erk_num_or_empty(e, O_TW0, st->tau_w0);
-	erk_num_or_empty(e, O_TWH, st->tau_wh);
 }
 
-/* N + 1 points across the gap, each after the record's own fields. */
+/*
+ * The unknown x, dp (with l), then from column t on: the type, the plug
+ * edges and the wall stresses.
+ */
 static void
-put_profile(struct erk *e, const struct slit *s, const struct slit_state *st)
+put_flow(struct erk *e, size_t t, double x, double dpdx, enum slit_type type,
+    double y1, double y2, double tw0, double twh)
 {
-	double y, u, tau, gamma;
+	erk_num_or_empty(e, O_X, x);
+	if (erk_have(&par[P_L]))
+		erk_num_or_empty(e, O_DP, dpdx * erk_get(e, &par[P_L]));
+	erk_str(e, t, slit_type_name(type));
+	erk_num_or_empty(e, t + 1, y1);
+	erk_num_or_empty(e, t + 2, y2);
+	erk_num_or_empty(e, t + 3, tw0);
+	erk_num_or_empty(e, t + 4, twh);
+}
+
+/*
+ * N + 1 points from lo to hi (both walls exactly), each after the
+ * record's own fields: at(arg, st, x, &u, &tau, &gamma) gives the profile.
+ */
+static void
+put_profile(struct erk *e, double lo, double hi, profile_fn *at,
+    const void *arg, const void *st)
+{
+	double x, u, tau, gamma;
 	long i;
 
 	for (i = 0; i <= profile; i++) {
 		/* the last point exactly on the wall, not i * (h / N) */
-		y = i == profile ? s->h : s->h * ((double)i / (double)profile);
-		slit_profile_at(s, st, y, &u, &tau, &gamma);
-		erk_num(e, F_Y, y);
+		x = i == profile ? hi : lo + (hi - lo) * ((double)i /
+		    (double)profile);
+		at(arg, st, x, &u, &tau, &gamma);
+		erk_num(e, F_Y, x);
 		erk_num(e, F_U, u);
 		erk_num_or_empty(e, F_TAU, tau);
 		erk_num_or_empty(e, F_GAMMA, gamma);
@@ -608,7 +653,29 @@ put_profile(struct erk *e, const struct slit *s, const struct slit_state *st)
 	}
 }
 
-/* Why an inverse has no answer (the cases other than the Bingham slit). */
+static void
+slit_point(const void *s, const void *st, double y, double *u, double *tau,
+    double *gamma)
+{
+	slit_profile_at(s, st, y, u, tau, gamma);
+}
+
+static void
+hb_point(const void *s, const void *st, double y, double *u, double *tau,
+    double *gamma)
+{
+	hb_profile_at(s, st, y, u, tau, gamma);
+}
+
+static void
+annulus_point(const void *a, const void *st, double r, double *u,
+    double *tau, double *gamma)
+{
+	/* the struct keeps its quadrature rules: not const inside */
+	annulus_profile_at((struct annulus *)a, st, r, u, tau, gamma);
+}
+
+/* Why an inverse has no answer, in the terms of the record. */
 static void
 fail_type(struct erk *e, int what, int r, enum slit_type type, double least)
 {
@@ -649,11 +716,7 @@ bingham_slit(const struct hb_slit *h, double Q, double gw)
 	struct slit s;
 	struct slit_state st;
 
-	s.U = h->U;
-	s.tau_y = h->tau_y;
-	s.eta = hb_eta_equiv(h->K, h->n, gw);
-	s.h = h->h;
-	s.b = h->b;
+	hb_bingham_slit(h, hb_eta_equiv(h->K, h->n, gw), &s);
 	if (!(s.eta > 0 && isfinite(s.eta)) || slit_dpdx(&s, Q, &st) !=
 	    SLIT_OK)
 		return NAN;
@@ -719,52 +782,38 @@ put_pair(struct erk *e, size_t i, double approx, double x)
 static void
 hb_record(struct erk *e, int *warned)
 {
+	struct flowrec in;
 	struct hb_slit s;
 	struct hb_state st;
-	double Q = 0, dpdx = 0, x = 0, y, u, tau, gamma, gw, least = NAN;
-	long i;
+	double Q, x = 0, least = NAN, gw;
 	int r = SLIT_OK;
 
-	s.U = erk_get(e, &par[P_U]);
-	s.h = erk_get(e, &par[P_H]);
-	s.b = erk_get(e, &par[P_B]);
-	s.tau_y = solve == S_TAU_Y ? 0 : get_tau_y(e);
-	s.K = solve == S_K ? 1 : erk_get(e, &par[P_K]);
-	s.n = erk_get(e, &par[P_N]);
-	if (solve != S_Q)
-		Q = erk_get(e, &par[P_Q]);
-	if (solve != S_DPDX)
-		dpdx = erk_get(e, &par[P_DPDX]);
-	if (erk_failed(e))
+	if (get_record(e, warned, &in) != 0)
 		return;
-	if (!(s.n >= 1e-3 && s.n <= 1e3)) {
-		erk_fail(e, &par[P_N], "flow index out of range [0.001, 1000]: "
-		    "%g", s.n);
-		return;
-	}
-	if (!*warned && s.h > 0.1 * s.b) {
-		warnx("line %ld: h/b = %g > 0.1: the slit model needs h << b "
-		    "(said once)", erk_line(e), s.h / s.b);
-		*warned = 1;
-	}
+	s.U = in.U;
+	s.h = in.g1;
+	s.b = in.g2;
+	s.tau_y = in.tau_y;
+	s.K = in.visc;
+	s.n = in.n;
+	Q = in.Q;
 	switch (solve) {
 	case S_DPDX:
 		r = hb_dpdx(&s, Q, &st);
 		x = st.dpdx;
 		break;
 	case S_TAU_Y:
-		r = hb_solve_tau_y(&s, Q, dpdx, &x, &st);
+		r = hb_solve_tau_y(&s, Q, in.dpdx, &x, &st);
 		least = x;
 		s.tau_y = x;
 		break;
 	case S_Q:
-		r = hb_solve_Q(&s, dpdx, &x, &st);
-		if (fabs(x) <= 1e-13 * fabs(s.b * s.h * s.U))
-			x = 0;
+		r = hb_solve_Q(&s, in.dpdx, &x, &st);
+		x = no_rounding_flow(x, s.b * s.h * s.U);
 		Q = x;
 		break;
 	case S_K:
-		r = hb_solve_K(&s, Q, dpdx, &x, &st);
+		r = hb_solve_K(&s, Q, in.dpdx, &x, &st);
 		s.K = x;
 		break;
 	}
@@ -773,94 +822,67 @@ hb_record(struct erk *e, int *warned)
 		return;
 	}
 	if (profile) {
-		for (i = 0; i <= profile; i++) {
-			y = i == profile ? s.h : s.h * ((double)i /
-			    (double)profile);
-			hb_profile_at(&s, &st, y, &u, &tau, &gamma);
-			erk_num(e, F_Y, y);
-			erk_num(e, F_U, u);
-			erk_num_or_empty(e, F_TAU, tau);
-			erk_num_or_empty(e, F_GAMMA, gamma);
-			erk_record_row(e);
-		}
+		put_profile(e, 0, s.h, hb_point, &s, &st);
 		return;
 	}
-	erk_num_or_empty(e, H_X, x);
-	if (erk_have(&par[P_L]))
-		erk_num_or_empty(e, H_DP, st.dpdx * erk_get(e, &par[P_L]));
-	erk_str(e, H_TYPE, slit_type_name(st.type));
-	erk_num_or_empty(e, H_Y1, st.y1);
-	erk_num_or_empty(e, H_Y2, st.y2);
-	erk_num_or_empty(e, H_TW0, st.tau_w0);
-	erk_num_or_empty(e, H_TWH, st.tau_wh);
+	put_flow(e, H_TYPE, x, st.dpdx, st.type, st.y1, st.y2, st.tau_w0,
+	    st.tau_wh);
 	if (st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_w0, st.gamma_wh);
-		erk_num(e, H_GW, gw);
-		put_pair(e, H_BING, bingham_slit(&s, Q, gw), st.dpdx);
+		put_bingham(e, gw, bingham_slit(&s, Q, gw), st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, s.tau_y);
+}
+
+/* gamma_w, and the Bingham idealisation's p' and its error */
+static void
+put_bingham(struct erk *e, double gw, double pb, double dpdx)
+{
+	erk_num(e, H_GW, gw);
+	put_pair(e, H_BING, pb, dpdx);
 }
 
 static void
 annulus_record(struct erk *e)
 {
 	static struct annulus a;	/* keeps its quadrature rules */
+	struct flowrec in;
 	struct annulus_state st;
 	struct hb_slit hs;
 	struct hb_state hst;
 	struct slit bs;
 	struct slit_state bst;
-	double Q = 0, dpdx = 0, x = 0, ps = NAN, r, u, tau, gamma, gw;
-	long i;
+	double Q, x = 0, ps = NAN, gw;
 	int ret = SLIT_OK;
 
-	a.U = erk_get(e, &par[P_U]);
-	a.ri = erk_get(e, &par[P_RI]);
-	a.ro = erk_get(e, &par[P_RO]);
-	a.tau_y = solve == S_TAU_Y ? 0 : get_tau_y(e);
-	if (fluid == FL_HB) {
-		a.K = solve == S_K ? 1 : erk_get(e, &par[P_K]);
-		a.n = erk_get(e, &par[P_N]);
-	} else {
-		a.K = solve == S_ETA ? 1 : erk_get(e, &par[P_ETA]);
-		a.n = 1;
-	}
-	if (solve != S_Q)
-		Q = erk_get(e, &par[P_Q]);
-	if (solve != S_DPDX)
-		dpdx = erk_get(e, &par[P_DPDX]);
-	if (erk_failed(e))
+	if (get_record(e, NULL, &in) != 0)
 		return;
-	if (!(a.ri < a.ro)) {
-		erk_fail(e, &par[P_RI], "the inner radius must be below the "
-		    "outer: ri = %g, ro = %g", a.ri, a.ro);
-		return;
-	}
-	if (!(a.n >= 1e-3 && a.n <= 1e3)) {
-		erk_fail(e, &par[P_N], "flow index out of range [0.001, 1000]: "
-		    "%g", a.n);
-		return;
-	}
+	a.U = in.U;
+	a.ri = in.g1;
+	a.ro = in.g2;
+	a.tau_y = in.tau_y;
+	a.K = in.visc;
+	a.n = in.n;
+	Q = in.Q;
 	switch (solve) {
 	case S_DPDX:
 		ret = annulus_dpdx_slit(&a, Q, &st, &ps);
 		x = st.dpdx;
 		break;
 	case S_TAU_Y:
-		ret = annulus_solve_tau_y(&a, Q, dpdx, &x, &st);
+		ret = annulus_solve_tau_y(&a, Q, in.dpdx, &x, &st);
 		a.tau_y = x;
 		break;
 	case S_Q:
-		ret = annulus_solve_Q(&a, dpdx, &x, &st);
-		if (fabs(x) <= 1e-13 * fabs(3.14159265358979323846 * (a.ro -
-		    a.ri) * (a.ro + a.ri) * a.U))
-			x = 0;
+		ret = annulus_solve_Q(&a, in.dpdx, &x, &st);
+		x = no_rounding_flow(x, 3.14159265358979323846 * (a.ro - a.ri) *
+		    (a.ro + a.ri) * a.U);
 		Q = x;
 		break;
 	case S_ETA:
 	case S_K:
-		ret = annulus_solve_K(&a, Q, dpdx, &x, &st);
+		ret = annulus_solve_K(&a, Q, in.dpdx, &x, &st);
 		a.K = x;
 		break;
 	}
@@ -869,47 +891,27 @@ annulus_record(struct erk *e)
 		return;
 	}
 	if (profile) {
-		for (i = 0; i <= profile; i++) {
-			/* both walls exactly */
-			r = i == profile ? a.ro : a.ri + (a.ro - a.ri) *
-			    ((double)i / (double)profile);
-			annulus_profile_at(&a, &st, r, &u, &tau, &gamma);
-			erk_num(e, F_Y, r);
-			erk_num(e, F_U, u);
-			erk_num_or_empty(e, F_TAU, tau);
-			erk_num_or_empty(e, F_GAMMA, gamma);
-			erk_record_row(e);
-		}
+		put_profile(e, a.ri, a.ro, annulus_point, &a, &st);
 		return;
 	}
 	if (solve != S_DPDX) {
 		/* the slit approximation of the same flow */
 		annulus_slit(&a, &hs);
 		if (fluid == FL_BINGHAM) {
-			bs.U = hs.U;
-			bs.tau_y = hs.tau_y;
-			bs.eta = hs.K;
-			bs.h = hs.h;
-			bs.b = hs.b;
+			hb_bingham_slit(&hs, hs.K, &bs);
 			if (slit_dpdx(&bs, Q, &bst) == SLIT_OK)
 				ps = bst.dpdx;
 		} else if (hb_dpdx(&hs, Q, &hst) == SLIT_OK)
 			ps = hst.dpdx;
 	}
-	erk_num_or_empty(e, H_X, x);
-	if (erk_have(&par[P_L]))
-		erk_num_or_empty(e, H_DP, st.dpdx * erk_get(e, &par[P_L]));
-	erk_str(e, H_TYPE, slit_type_name(st.type));
-	erk_num_or_empty(e, H_Y1, st.r1);
-	erk_num_or_empty(e, H_Y2, st.r2);
-	erk_num_or_empty(e, H_TW0, st.tau_wi);
-	erk_num_or_empty(e, H_TWH, st.tau_wo);
+	put_flow(e, H_TYPE, x, st.dpdx, st.type, st.r1, st.r2, st.tau_wi,
+	    st.tau_wo);
 	if (st.type != SLIT_NO_FLOW)
 		put_pair(e, H_SLIT, ps, st.dpdx);
 	if (fluid == FL_HB && st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_wi, st.gamma_wo);
-		erk_num(e, H_GW, gw);
-		put_pair(e, H_BING, bingham_annulus(&a, Q, gw, &st, ps), st.dpdx);
+		put_bingham(e, gw, bingham_annulus(&a, Q, gw, &st, ps),
+		    st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, a.tau_y);

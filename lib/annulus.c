@@ -746,11 +746,7 @@ annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
 	/* the slit approximation: the start, and a result of its own */
 	annulus_slit(a, &hs);
 	if (a->n == 1) {
-		bs.U = hs.U;
-		bs.tau_y = hs.tau_y;
-		bs.eta = hs.K;
-		bs.h = hs.h;
-		bs.b = hs.b;
+		hb_bingham_slit(&hs, hs.K, &bs);
 		r = slit_dpdx(&bs, Q, &bst);
 		if (r == SLIT_OK) {
 			p0 = bst.dpdx;

@@ -139,6 +139,16 @@ hb_eta_equiv(double K, double n, double gamma)
 	return K * pow(fabs(gamma), n - 1);
 }
 
+void
+hb_bingham_slit(const struct hb_slit *s, double eta, struct slit *b)
+{
+	b->U = s->U;
+	b->tau_y = s->tau_y;
+	b->eta = eta;
+	b->h = s->h;
+	b->b = s->b;
+}
+
 static int
 bad_hb(const struct hb_slit *s)
 {
@@ -356,11 +366,7 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	/* the start: the Bingham slit at the nominal shear rate */
 	S = 0.5 * s->b * s->h * s->U;
 	g = 6 * fabs(Q - S) / (s->b * s->h * s->h) + fabs(s->U) / s->h;
-	bs.U = s->U;
-	bs.tau_y = s->tau_y;
-	bs.eta = hb_eta_equiv(s->K, s->n, g);
-	bs.h = s->h;
-	bs.b = s->b;
+	hb_bingham_slit(s, hb_eta_equiv(s->K, s->n, g), &bs);
 	p0 = t0 = NAN;
 	if (slit_dpdx(&bs, Q, &bst) == SLIT_OK) {
 		p0 = bst.dpdx;

@@ -91,6 +91,10 @@ double	hb_residual(const struct hb_slit *, double Q, const struct hb_state *);
  */
 double	hb_eta_equiv(double K, double n, double gamma);
 
+/* the Bingham slit of the same gap, width, wall speed and yield stress,
+ * with plastic viscosity eta */
+void	hb_bingham_slit(const struct hb_slit *, double eta, struct slit *);
+
 /*
  * 1 - (1 - x)^m and m x - (1 - (1 - x)^m) for 0 <= x <= 1, m > 0, without
  * cancellation at small x; and the integral over [0, x] of t (1 - t)^c.
