@@ -152,6 +152,8 @@ static void	slit_record(struct erk *, int *);
 static void	hb_record(struct erk *, int *);
 static void	annulus_record(struct erk *);
 static double	no_rounding_flow(double, double);
+static int	solved(struct erk *, int, enum slit_type, double, double,
+		    double, profile_fn *, const void *, const void *);
 static void	fail_type(struct erk *, int, int, enum slit_type, double);
 static double	bingham_slit(const struct hb_slit *, double, double);
 static double	bingham_annulus(const struct annulus *, double, double,
@@ -567,17 +569,30 @@ slit_record(struct erk *e, int *warned)
 		s.eta = x;
 		break;
 	}
-	if (r != SLIT_OK) {
-		fail_type(e, solve, r, st.type, x);
+	if (!solved(e, r, st.type, x, 0, s.h, slit_point, &s, &st))
 		return;
-	}
-	if (profile) {
-		put_profile(e, 0, s.h, slit_point, &s, &st);
-		return;
-	}
 	put_state(e, &s, Q, &st, x);
 	if (power_law)
 		erk_num(e, O_TAUY, s.tau_y);
+}
+
+/*
+ * After the solve: why it has no answer, or the profile from lo to hi;
+ * 1 when the result columns are still to be written.
+ */
+static int
+solved(struct erk *e, int r, enum slit_type type, double least, double lo,
+    double hi, profile_fn *at, const void *arg, const void *st)
+{
+	if (r != SLIT_OK) {
+		fail_type(e, solve, r, type, least);
+		return 0;
+	}
+	if (profile) {
+		put_profile(e, lo, hi, at, arg, st);
+		return 0;
+	}
+	return 1;
 }
 
 /*
@@ -817,14 +832,8 @@ hb_record(struct erk *e, int *warned)
 		s.K = x;
 		break;
 	}
-	if (r != SLIT_OK) {
-		fail_type(e, solve, r, st.type, least);
+	if (!solved(e, r, st.type, least, 0, s.h, hb_point, &s, &st))
 		return;
-	}
-	if (profile) {
-		put_profile(e, 0, s.h, hb_point, &s, &st);
-		return;
-	}
 	put_flow(e, H_TYPE, x, st.dpdx, st.type, st.y1, st.y2, st.tau_w0,
 	    st.tau_wh);
 	if (st.type != SLIT_NO_FLOW) {
@@ -886,14 +895,8 @@ annulus_record(struct erk *e)
 		a.K = x;
 		break;
 	}
-	if (ret != SLIT_OK) {
-		fail_type(e, solve, ret, st.type, x);
+	if (!solved(e, ret, st.type, x, a.ri, a.ro, annulus_point, &a, &st))
 		return;
-	}
-	if (profile) {
-		put_profile(e, a.ri, a.ro, annulus_point, &a, &st);
-		return;
-	}
 	if (solve != S_DPDX) {
 		/* the slit approximation of the same flow */
 		annulus_slit(&a, &hs);
