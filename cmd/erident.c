@@ -535,12 +535,23 @@ free_groups(void)
 
 /* ---- rheometer ---- */
 
+/*
+ * One field's fit: its IDENT_* code and yield stress *tau_y, and its row
+ * unless --power-law.
+ */
+typedef int field_fit(struct erk *, const char *, const struct field *,
+    double *);
+
+/*
+ * The fits of every group and field, or with --power-law a row per group:
+ * the power law of the fields' yield stresses, judged (power_law_judge())
+ * when judge is set.
+ */
 static void
-rheo_rows(struct erk *e)
+rheo_groups(struct erk *e, field_fit *fit, int judge)
 {
-	struct bingham_fit b;
 	struct power_fit p;
-	double *E, *ty;
+	double *E, *ty, t;
 	size_t g, i, n;
 	int r;
 
@@ -549,25 +560,11 @@ rheo_rows(struct erk *e)
 	for (g = 0; g < ngroups; g++) {
 		n = 0;
 		for (i = groups[g].first; i != 0; i = fields[i - 1].next) {
-			struct field *fl = &fields[i - 1];
-
-			r = bingham_fit(&fl->acc, yield_mean, &b);
-			if (power_law) {
-				if (r == IDENT_OK) {
-					E[n] = fl->E;
-					ty[n++] = b.tau_y;
-				}
-				continue;
+			r = fit(e, groups[g].label, &fields[i - 1], &t);
+			if (power_law && r == IDENT_OK) {
+				E[n] = fields[i - 1].E;
+				ty[n++] = t;
 			}
-			erk_str(e, RO_G, groups[g].label);
-			erk_num(e, RO_E, fl->E);
-			erk_num_or_empty(e, RO_TAU, b.tau_y);
-			erk_num_or_empty(e, RO_ETA, b.eta);
-			erk_num_or_empty(e, RO_R2, b.r2);
-			erk_count(e, RO_N, b.n);
-			erk_str(e, RO_STATUS, r == IDENT_OK ? "ok" :
-			    ident_strerror(r));
-			erk_row(e);
 		}
 		if (!power_law)
 			continue;
@@ -579,13 +576,75 @@ rheo_rows(struct erk *e)
 		erk_num_or_empty(e, PO_SEB, p.se_beta);
 		erk_num_or_empty(e, PO_R2, p.r2);
 		erk_count(e, PO_N, (long)p.n);
-		erk_str(e, PO_STATUS, r == IDENT_OK ?
-		    power_status_name(power_law_judge(&p)) :
-		    ident_strerror(r));
+		erk_str(e, PO_STATUS, r != IDENT_OK ? ident_strerror(r) : judge ?
+		    power_status_name(power_law_judge(&p)) : "ok");
 		erk_row(e);
 	}
 	free(E);
 	free(ty);
+}
+
+/* the Bingham line of a field */
+static int
+fit_bingham(struct erk *e, const char *label, const struct field *fl,
+    double *tau_y)
+{
+	struct bingham_fit b;
+	int r;
+
+	r = bingham_fit(&fl->acc, yield_mean, &b);
+	*tau_y = b.tau_y;
+	if (power_law)
+		return r;
+	erk_str(e, RO_G, label);
+	erk_num(e, RO_E, fl->E);
+	erk_num_or_empty(e, RO_TAU, b.tau_y);
+	erk_num_or_empty(e, RO_ETA, b.eta);
+	erk_num_or_empty(e, RO_R2, b.r2);
+	erk_count(e, RO_N, b.n);
+	erk_str(e, RO_STATUS, r == IDENT_OK ? "ok" : ident_strerror(r));
+	erk_row(e);
+	return r;
+}
+
+static void
+rheo_rows(struct erk *e)
+{
+	rheo_groups(e, fit_bingham, 1);
+}
+
+/* --fluid herschel-bulkley: tau_y, K, n beside the Bingham line */
+static int
+fit_hb(struct erk *e, const char *label, const struct field *fl,
+    double *tau_y)
+{
+	struct bingham_fit b;
+	struct hb_fit h;
+	int r;
+
+	r = hb_fit(&fl->hb, &h);
+	*tau_y = h.tau_y;
+	if (power_law)
+		return r;
+	/* a failed Bingham fit is NAN: empty */
+	bingham_fit(&fl->acc, yield_mean, &b);
+	erk_str(e, HO_G, label);
+	erk_num(e, HO_E, fl->E);
+	erk_num_or_empty(e, HO_TAU, h.tau_y);
+	erk_num_or_empty(e, HO_K, h.K);
+	erk_num_or_empty(e, HO_N, h.n);
+	erk_num_or_empty(e, HO_SETAU, h.se_tau_y);
+	erk_num_or_empty(e, HO_SEK, h.se_K);
+	erk_num_or_empty(e, HO_SEN, h.se_n);
+	erk_num_or_empty(e, HO_R2, h.r2);
+	erk_num_or_empty(e, HO_BTAU, b.tau_y);
+	erk_num_or_empty(e, HO_BETA, b.eta);
+	erk_num_or_empty(e, HO_BR2, b.r2);
+	erk_count(e, HO_COUNT, h.count);
+	erk_str(e, HO_STATUS, r != IDENT_OK ? ident_strerror(r) :
+	    h.n_at_bound ? "n at the end of its range [0.02, 5]" : "ok");
+	erk_row(e);
+	return r;
 }
 
 /* --fluid herschel-bulkley: a row per group and field, or the power law
@@ -593,63 +652,7 @@ rheo_rows(struct erk *e)
 static void
 rheo_rows_hb(struct erk *e)
 {
-	struct bingham_fit b;
-	struct hb_fit h;
-	struct power_fit p;
-	double *E, *ty;
-	size_t g, i, n;
-	int r, rb;
-
-	E = xmalloc((nfields + 1) * sizeof(*E));
-	ty = xmalloc((nfields + 1) * sizeof(*ty));
-	for (g = 0; g < ngroups; g++) {
-		n = 0;
-		for (i = groups[g].first; i != 0; i = fields[i - 1].next) {
-			struct field *fl = &fields[i - 1];
-
-			r = hb_fit(&fl->hb, &h);
-			if (power_law) {
-				if (r == IDENT_OK) {
-					E[n] = fl->E;
-					ty[n++] = h.tau_y;
-				}
-				continue;
-			}
-			rb = bingham_fit(&fl->acc, yield_mean, &b);
-			erk_str(e, HO_G, groups[g].label);
-			erk_num(e, HO_E, fl->E);
-			erk_num_or_empty(e, HO_TAU, h.tau_y);
-			erk_num_or_empty(e, HO_K, h.K);
-			erk_num_or_empty(e, HO_N, h.n);
-			erk_num_or_empty(e, HO_SETAU, h.se_tau_y);
-			erk_num_or_empty(e, HO_SEK, h.se_K);
-			erk_num_or_empty(e, HO_SEN, h.se_n);
-			erk_num_or_empty(e, HO_R2, h.r2);
-			(void)rb;	/* a failed fit is NAN: empty */
-			erk_num_or_empty(e, HO_BTAU, b.tau_y);
-			erk_num_or_empty(e, HO_BETA, b.eta);
-			erk_num_or_empty(e, HO_BR2, b.r2);
-			erk_count(e, HO_COUNT, h.count);
-			erk_str(e, HO_STATUS, r != IDENT_OK ? ident_strerror(r)
-			    : h.n_at_bound ? "n at the end of its range "
-			    "[0.02, 5]" : "ok");
-			erk_row(e);
-		}
-		if (!power_law)
-			continue;
-		r = power_law_fit(E, ty, n, &p);
-		erk_str(e, PO_G, groups[g].label);
-		erk_num_or_empty(e, PO_ALPHA, p.alpha);
-		erk_num_or_empty(e, PO_BETA, p.beta);
-		erk_num_or_empty(e, PO_SEA, p.se_alpha);
-		erk_num_or_empty(e, PO_SEB, p.se_beta);
-		erk_num_or_empty(e, PO_R2, p.r2);
-		erk_count(e, PO_N, (long)p.n);
-		erk_str(e, PO_STATUS, r == IDENT_OK ? "ok" : ident_strerror(r));
-		erk_row(e);
-	}
-	free(E);
-	free(ty);
+	rheo_groups(e, fit_hb, 0);
 }
 
 static int
