@@ -119,6 +119,9 @@ static void	put_times(struct erk *, struct tr_series *, double);
 static void	put_profiles(struct erk *, struct tr_series *, double, double,
 		    double);
 static void	put_history(struct erk *, struct tr_series *, double, double);
+static int	series_u(struct erk *, struct tr_series *, double, double,
+		    double *, long *);
+static void	series_said(struct erk *, const char *, long);
 static void	solve_record(struct erk *, struct tr_fd *, int *);
 static int	solve_setup(struct erk *, struct tr_fd *);
 
@@ -466,9 +469,8 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 {
 	static long blocks;
 	double tau, s, y, u;
-	long i, K, Kmax = 0;
+	long i, Kmax = 0;
 	size_t j;
-	int r;
 
 	for (j = 0; j < nptimes; j++) {
 		tau = seconds ? ptimes[j] / th : ptimes[j];
@@ -478,14 +480,8 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 			/* the last point exactly on the wall */
 			y = i == points ? h : h * ((double)i / (double)points);
 			s = (double)(2 * i - points) / (double)points;
-			r = tr_series_u(ser, s, tau, accuracy, &u, &K);
-			if (r != TR_OK) {
-				erk_fail(e, NULL, "t = %g t_hat: %s", tau,
-				    tr_strerror(r));
+			if (series_u(e, ser, s, tau, &u, &Kmax) != 0)
 				return;
-			}
-			if (K > Kmax)
-				Kmax = K;
 			erk_num(e, 0, tau * th);
 			erk_num(e, 1, tau);
 			erk_num(e, 2, y);
@@ -493,9 +489,37 @@ put_profiles(struct erk *e, struct tr_series *ser, double th, double h,
 			erk_record_row(e);
 		}
 	}
+	series_said(e, "profiles", Kmax);
+}
+
+/*
+ * u(s, tau) of the series, *Kmax the most terms so far; 0, or -1 with the
+ * record failed.
+ */
+static int
+series_u(struct erk *e, struct tr_series *ser, double s, double tau,
+    double *u, long *Kmax)
+{
+	long K;
+	int r;
+
+	r = tr_series_u(ser, s, tau, accuracy, u, &K);
+	if (r != TR_OK) {
+		erk_fail(e, NULL, "t = %g t_hat: %s", tau, tr_strerror(r));
+		return -1;
+	}
+	if (K > *Kmax)
+		*Kmax = K;
+	return 0;
+}
+
+/* --verbose: how many terms the rows of a record took */
+static void
+series_said(struct erk *e, const char *what, long Kmax)
+{
 	if (verbose)
-		warnx("line %ld: profiles with up to %ld series terms (error "
-		    "<= %g U0)", erk_line(e), Kmax, accuracy);
+		warnx("line %ld: %s with up to %ld series terms (error <= %g "
+		    "U0)", erk_line(e), what, Kmax, accuracy);
 }
 
 /* the centre velocity on a log grid of time, after the record's fields */
@@ -505,8 +529,7 @@ put_history(struct erk *e, struct tr_series *ser, double th, double U0)
 	static long blocks;
 	double a = seconds ? tfrom / th : tfrom, b = seconds ? tto / th : tto;
 	double tau, u;
-	long j, J, K, Kmax = 0;
-	int r;
+	long j, J, Kmax = 0;
 
 	J = lround((double)perdecade * log10(b / a));
 	if (J < 1)
@@ -515,23 +538,15 @@ put_history(struct erk *e, struct tr_series *ser, double th, double U0)
 		erk_blank(e);
 	for (j = 0; j <= J; j++) {
 		tau = j == J ? b : a * pow(b / a, (double)j / (double)J);
-		r = tr_series_u(ser, 0, tau, accuracy, &u, &K);
-		if (r != TR_OK) {
-			erk_fail(e, NULL, "t = %g t_hat: %s", tau,
-			    tr_strerror(r));
+		if (series_u(e, ser, 0, tau, &u, &Kmax) != 0)
 			return;
-		}
-		if (K > Kmax)
-			Kmax = K;
 		erk_num(e, 0, tau * th);
 		erk_num(e, 1, tau);
 		erk_num(e, 2, U0 * u);
 		erk_num(e, 3, u / 1.5);
 		erk_record_row(e);
 	}
-	if (verbose)
-		warnx("line %ld: history with up to %ld series terms (error "
-		    "<= %g U0)", erk_line(e), Kmax, accuracy);
+	series_said(e, "history", Kmax);
 }
 
 /*
