@@ -25,6 +25,8 @@ struct data {
 };
 
 static double	line(const struct data *, double, double *, double *);
+static double	jrow(const double *, double, double, double *);
+static void	jtj_add(double *, const double *);
 
 void
 hb_acc_init(struct hb_acc *a, double rate_min, double rate_max)
@@ -61,6 +63,33 @@ hb_acc_free(struct hb_acc *a)
 }
 
 /* the least-squares line stress = ty + kp x, x = (rate/gr)^n: its SSR */
+/*
+ * The row J of the Jacobian of stress = tau_y + Kp x^n, x = rate/rate_ref,
+ * in th = (tau_y, Kp, n) at one point (lg = ln x), and the residual
+ * s - model there.
+ */
+static double
+jrow(const double *th, double lg, double s, double *J)
+{
+	double xi = exp(th[2] * lg);
+
+	J[0] = 1;
+	J[1] = xi;
+	J[2] = th[1] * xi * lg;
+	return s - th[0] - th[1] * xi;
+}
+
+/* the lower triangle of G += J J^T (3 x 3) */
+static void
+jtj_add(double *G, const double *J)
+{
+	int j, k;
+
+	for (j = 0; j < 3; j++)
+		for (k = 0; k <= j; k++)
+			G[3 * j + k] += J[j] * J[k];
+}
+
 static double
 line(const struct data *d, double n, double *ty, double *kp)
 {
@@ -94,7 +123,7 @@ hb_fit(const struct hb_acc *a, struct hb_fit *f)
 {
 	struct data d;
 	double *lg, lgr = 0, best = INFINITY, bx = 0, x, ssr, ty, kp, lo, hi,
-	    x1, x2, f1, f2, th[3], G[9], L[9], g[3], dx[3], inv[9], e, xi, ln,
+	    x1, x2, f1, f2, th[3], G[9], L[9], g[3], dx[3], inv[9], e, ln,
 	    mean = 0, sst = 0, s2, gk, c;
 	double J[3];
 	const double gold = 0.3819660112501051;
@@ -175,16 +204,10 @@ hb_fit(const struct hb_acc *a, struct hb_fit *f)
 		memset(G, 0, sizeof(G));
 		memset(g, 0, sizeof(g));
 		for (i = 0; i < m; i++) {
-			xi = exp(th[2] * lg[i]);
-			J[0] = 1;
-			J[1] = xi;
-			J[2] = th[1] * xi * lg[i];
-			e = a->s[i] - th[0] - th[1] * xi;
-			for (j = 0; j < 3; j++) {
+			e = jrow(th, lg[i], a->s[i], J);
+			for (j = 0; j < 3; j++)
 				g[j] += J[j] * e;
-				for (k = 0; k <= j; k++)
-					G[3 * j + k] += J[j] * J[k];
-			}
+			jtj_add(G, J);
 		}
 		memcpy(L, G, sizeof(L));
 		if (linalg_chol(L, 3) != 0)
@@ -222,13 +245,8 @@ hb_fit(const struct hb_acc *a, struct hb_fit *f)
 	/* the standard errors at the minimum: s^2 (J^T J)^-1 */
 	memset(G, 0, sizeof(G));
 	for (i = 0; i < m; i++) {
-		xi = exp(th[2] * lg[i]);
-		J[0] = 1;
-		J[1] = xi;
-		J[2] = th[1] * xi * lg[i];
-		for (j = 0; j < 3; j++)
-			for (k = 0; k <= j; k++)
-				G[3 * j + k] += J[j] * J[k];
+		jrow(th, lg[i], a->s[i], J);
+		jtj_add(G, J);
 	}
 	free(lg);
 	memcpy(L, G, sizeof(L));
