@@ -195,7 +195,7 @@ flow2_solve_nested(flow2_fn fn, void *arg, double p0, double th0,
     struct flow2_eval *ev)
 {
 	struct nest ns;
-	double g0, g, lo, hi, glo, ghi, x, step;
+	double g0, g, lo, hi, glo, ghi, x, xa, ga, step;
 	int n, dir;
 
 	ns.fn = fn;
@@ -212,9 +212,11 @@ flow2_solve_nested(flow2_fn fn, void *arg, double p0, double th0,
 		*ev = ns.ev;
 		return FLOW2_OK;
 	}
+	/* steps doubling from p0 until g changes sign: xa is the last point
+	 * on g0's side, x the first beyond */
 	dir = g0 < 0 ? 1 : -1;
-	lo = hi = p0;
-	glo = ghi = g0;
+	xa = p0;
+	ga = g0;
 	step = pscale;
 	for (n = 0; n < 2100; n++) {
 		x = p0 + dir * step;
@@ -223,27 +225,18 @@ flow2_solve_nested(flow2_fn fn, void *arg, double p0, double th0,
 		g = nest_g(x, &ns);
 		if (ns.bad)
 			return FLOW2_FAIL;
-		if (g == 0 || (g > 0) == (dir > 0)) {
-			if (dir > 0) {
-				hi = x;
-				ghi = g;
-			} else {
-				lo = x;
-				glo = g;
-			}
+		if (g == 0 || (g > 0) == (dir > 0))
 			break;
-		}
-		if (dir > 0) {
-			lo = x;
-			glo = g;
-		} else {
-			hi = x;
-			ghi = g;
-		}
+		xa = x;
+		ga = g;
 		step *= 2;
 	}
 	if (n == 2100)
 		return FLOW2_FAIL;
+	lo = dir > 0 ? xa : x;
+	glo = dir > 0 ? ga : g;
+	hi = dir > 0 ? x : xa;
+	ghi = dir > 0 ? g : ga;
 	ns.th = th0;
 	if (root_brent_fab(nest_g, &ns, lo, glo, hi, ghi, 0, 400, &x) !=
 	    ROOT_OK || ns.bad)
