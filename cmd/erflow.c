@@ -148,6 +148,7 @@ static void	check_params(struct erk *);
 static double	get_tau_y(struct erk *);
 static void	dimless_record(struct erk *);
 static int	get_record(struct erk *, int *, struct flowrec *);
+static void	rec_hb_slit(const struct flowrec *, struct hb_slit *);
 static void	slit_record(struct erk *, int *);
 static void	hb_record(struct erk *, int *);
 static void	annulus_record(struct erk *);
@@ -533,10 +534,23 @@ get_record(struct erk *e, int *warned, struct flowrec *r)
 	return 0;
 }
 
+/* the record's slit, as a Herschel-Bulkley one (n = 1: Bingham) */
+static void
+rec_hb_slit(const struct flowrec *in, struct hb_slit *s)
+{
+	s->U = in->U;
+	s->h = in->g1;
+	s->b = in->g2;
+	s->tau_y = in->tau_y;
+	s->K = in->visc;
+	s->n = in->n;
+}
+
 static void
 slit_record(struct erk *e, int *warned)
 {
 	struct flowrec in;
+	struct hb_slit hs;
 	struct slit s;
 	struct slit_state st;
 	double Q, x = 0;
@@ -544,11 +558,8 @@ slit_record(struct erk *e, int *warned)
 
 	if (get_record(e, warned, &in) != 0)
 		return;
-	s.U = in.U;
-	s.h = in.g1;
-	s.b = in.g2;
-	s.tau_y = in.tau_y;
-	s.eta = in.visc;
+	rec_hb_slit(&in, &hs);
+	hb_bingham_slit(&hs, in.visc, &s);
 	Q = in.Q;
 	switch (solve) {
 	case S_DPDX:
@@ -805,12 +816,7 @@ hb_record(struct erk *e, int *warned)
 
 	if (get_record(e, warned, &in) != 0)
 		return;
-	s.U = in.U;
-	s.h = in.g1;
-	s.b = in.g2;
-	s.tau_y = in.tau_y;
-	s.K = in.visc;
-	s.n = in.n;
+	rec_hb_slit(&in, &s);
 	Q = in.Q;
 	switch (solve) {
 	case S_DPDX:
