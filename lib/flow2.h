@@ -39,7 +39,9 @@ int	flow2_solve_th(flow2_fn, void *, double p, double th0, double thscale,
  * Both conditions: damped Newton on (p, th) from (p0, th0), then, if that
  * fails, the nested route (Brent on p, with F1 = 0 solved for th at each
  * p).  pscale and thscale are the magnitudes of a step (> 0).  *ev is the
- * evaluation at the solution, whose residuals the caller judges.
+ * evaluation whose residuals the caller judges: at the solution, or, when
+ * its residual was already below 1e-12, at the point the last Newton step
+ * (then not evaluated again) started from.
  */
 int	flow2_solve(flow2_fn, void *, double p0, double th0, double pscale,
 	    double thscale, double *p, double *th, struct flow2_eval *ev);
