@@ -463,7 +463,7 @@ forward_fast(const struct prob *pb, struct slit_state *st)
 	const struct slit *sl = pb->sl;
 	double Q = pb->Q, S = pb->S, D, q, s, E, k, h = sl->h, ty = sl->tau_y;
 	double Uc, dp, a, cc, t0, twh, x;
-	struct canon c;
+	struct canon c = { 0 };
 	int mirror, swap;
 
 	D = Q - S;
