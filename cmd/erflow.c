@@ -482,6 +482,7 @@ static int
 get_record(struct erk *e, int *warned, struct flowrec *r)
 {
 	int ann = geometry == G_ANNULUS;
+	char b1[NUM_BUFSZ], b2[NUM_BUFSZ];
 
 	r->U = erk_get(e, &par[P_U]);
 	r->g1 = erk_get(e, &par[ann ? P_RI : P_H]);
@@ -500,17 +501,18 @@ get_record(struct erk *e, int *warned, struct flowrec *r)
 		return -1;
 	if (ann && !(r->g1 < r->g2)) {
 		erk_fail(e, &par[P_RI], "the inner radius must be below the "
-		    "outer: ri = %g, ro = %g", r->g1, r->g2);
+		    "outer: ri = %s, ro = %s", num_str(r->g1, b1),
+		    num_str(r->g2, b2));
 		return -1;
 	}
 	if (!(r->n >= 1e-3 && r->n <= 1e3)) {
 		erk_fail(e, &par[P_N], "flow index out of range [0.001, 1000]: "
-		    "%g", r->n);
+		    "%s", num_str(r->n, b1));
 		return -1;
 	}
 	if (!ann && !*warned && r->g1 > 0.1 * r->g2) {
-		warnx("line %ld: h/b = %g > 0.1: the slit model needs h << b "
-		    "(said once)", erk_line(e), r->g1 / r->g2);
+		warnx("line %ld: h/b = %s > 0.1: the slit model needs h << b "
+		    "(said once)", erk_line(e), num_str(r->g1 / r->g2, b1));
 		*warned = 1;
 	}
 	return 0;

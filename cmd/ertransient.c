@@ -146,6 +146,7 @@ static const char *const laws[] = {
 static int
 opt(int c, const char *arg)
 {
+	char b[NUM_BUFSZ];
 	size_t i;
 
 	switch (c) {
@@ -165,7 +166,8 @@ opt(int c, const char *arg)
 		for (i = 0; i < nfrac; i++)
 			if (!(fractions[i] > 0 && fractions[i] < 1))
 				erk_usage("--fractions: each must be between 0 "
-				    "and 1 (exclusive), not %g", fractions[i]);
+				    "and 1 (exclusive), not %s",
+				    num_str(fractions[i], b));
 		return 0;
 	case OPT_ACCURACY:
 		accuracy = erk_option_real("--accuracy", arg, 1e-15, 0.1,
@@ -176,7 +178,7 @@ opt(int c, const char *arg)
 		for (i = 0; i < nptimes; i++)
 			if (!(ptimes[i] >= 0) || !isfinite(ptimes[i]))
 				erk_usage("--profile: times must be >= 0, not "
-				    "%g", ptimes[i]);
+				    "%s", num_str(ptimes[i], b));
 		return 0;
 	case OPT_HISTORY:
 		history = 1;
@@ -471,12 +473,14 @@ static int
 series_u(struct erk *e, struct tr_series *ser, double s, double tau,
     double *u, long *Kmax)
 {
+	char b[NUM_BUFSZ];
 	long K;
 	int r;
 
 	r = tr_series_u(ser, s, tau, accuracy, u, &K);
 	if (r != TR_OK) {
-		erk_fail(e, NULL, "t = %g t_hat: %s", tau, tr_strerror(r));
+		erk_fail(e, NULL, "t = %s t_hat: %s", num_str(tau, b),
+		    tr_strerror(r));
 		return -1;
 	}
 	if (K > *Kmax)
@@ -488,9 +492,11 @@ series_u(struct erk *e, struct tr_series *ser, double s, double tau,
 static void
 series_said(struct erk *e, const char *what, long Kmax)
 {
+	char b[NUM_BUFSZ];
+
 	if (verbose)
-		warnx("line %ld: %s with up to %ld series terms (error <= %g "
-		    "U0)", erk_line(e), what, Kmax, accuracy);
+		warnx("line %ld: %s with up to %ld series terms (error <= %s "
+		    "U0)", erk_line(e), what, Kmax, num_str(accuracy, b));
 }
 
 /* the centre velocity on a log grid of time, after the record's fields */
@@ -554,6 +560,7 @@ solve_setup(struct erk *e, struct tr_fd *fd)
 static void
 solve_record(struct erk *e, struct tr_fd *fd, int *first)
 {
+	char b[NUM_BUFSZ];
 	static const int fixed[] = { P_H, P_B, P_ETA, P_RHO };
 	const double *was[] = { &fd->h, &fd->b, &fd->eta, &fd->rho };
 	struct tr_drive d;
@@ -606,7 +613,8 @@ solve_record(struct erk *e, struct tr_fd *fd, int *first)
 		d.tau_y1 = tau_y;
 		r = tr_fd_advance(fd, &d);
 		if (r != TR_OK) {
-			erk_fail(e, NULL, "at t = %g: %s", t, tr_strerror(r));
+			erk_fail(e, NULL, "at t = %s: %s", num_str(t, b),
+			    tr_strerror(r));
 			return;
 		}
 	}

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hysfit.h"
+#include "num.h"
 #include "lag.h"
 #include "linalg.h"
 
@@ -753,9 +754,12 @@ hys_fit_run(const struct hys_data *d, struct hys_fit *F, char *err,
 		lo[i] = tm.j[i] < 0 ? F->eta_lo : F->lo[tm.j[i]][tm.k[i]];
 		hi[i] = tm.j[i] < 0 ? F->eta_hi : F->hi[tm.j[i]][tm.k[i]];
 		if (!(th[i] >= lo[i] && th[i] <= hi[i])) {
-			snprintf(err, esz, "the start %s = %g is outside its "
-			    "bounds [%g, %g]", tm.j[i] < 0 ? "eta" :
-			    hys_param_names[tm.j[i]], th[i], lo[i], hi[i]);
+			char b1[NUM_BUFSZ], b2[NUM_BUFSZ], b3[NUM_BUFSZ];
+
+			snprintf(err, esz, "the start %s = %s is outside its "
+			    "bounds [%s, %s]", tm.j[i] < 0 ? "eta" :
+			    hys_param_names[tm.j[i]], num_str(th[i], b1),
+			    num_str(lo[i], b2), num_str(hi[i], b3));
 			goto out;
 		}
 	}
