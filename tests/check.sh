@@ -44,7 +44,7 @@ collect() {
 }
 halt() {
 	for _p in $pids; do
-		kill -TERM -- "-$_p" 2>/dev/null || kill -TERM "$_p" 2>/dev/null
+		kill -TERM "-$_p" 2>/dev/null || kill -TERM "$_p" 2>/dev/null
 	done
 }
 stop() {
