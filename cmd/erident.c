@@ -281,87 +281,7 @@ duct_window(struct erk *e, size_t n)
 	wlen = n - k;
 }
 
-/* ---- rheometer: tables and options (its code after the groups) ---- */
-
-enum { R_E, R_RATE, R_STRESS, R_GROUP, NR };
-static struct erk_param rpar[NR] = {
-	PARAM("E", DIM_FIELD, PAR_USED | PAR_REQUIRED, 0, "field"),
-	PARAM("rate", DIM_RATE, PAR_USED | PAR_REQUIRED, 0, "shear rate"),
-	PARAM("stress", DIM_PRESSURE, PAR_USED | PAR_REQUIRED, 0,
-	    "shear stress"),
-	PARAM("group", DIM_ONE, PAR_NOOPTION, 0,
-	    "the column named by --by (text)"),
-};
-
-enum { RO_G, RO_E, RO_TAU, RO_ETA, RO_R2, RO_N, RO_STATUS, NRO };
-static const char *rnames[NRO] = {
-	NULL, "E", "tau_y", "eta", "r2", "n", "status"
-};
-enum { PO_G, PO_ALPHA, PO_BETA, PO_SEA, PO_SEB, PO_R2, PO_N, PO_STATUS,
-	NPO };
-static const char *pnames[NPO] = {
-	NULL, "alpha", "beta", "se_alpha", "se_beta", "r2", "n", "status"
-};
-
-/* --fluid herschel-bulkley: tau_y, K, n per curve beside the Bingham fit */
-enum { HO_G, HO_E, HO_TAU, HO_K, HO_N, HO_SETAU, HO_SEK, HO_SEN, HO_R2,
-	HO_BTAU, HO_BETA, HO_BR2, HO_COUNT, HO_STATUS, NHO };
-static const char *hnames[NHO] = {
-	NULL, "E", "tau_y", "K", "n", "se_tau_y", "se_K", "se_n", "r2",
-	"tau_y_bingham", "eta_bingham", "r2_bingham", "count", "status"
-};
-static int rheo_hb;
-
-static double rate_min = 0, rate_max = INFINITY;
-static int yield_mean, power_law;
-static const char *bycol;
-
-static const struct option ropts[] = {
-	{ "rate-min", required_argument, NULL, OPT_RATE_MIN },
-	{ "rate-max", required_argument, NULL, OPT_RATE_MAX },
-	{ "yield", required_argument, NULL, OPT_YIELD },
-	{ "power-law", no_argument, NULL, OPT_POWER },
-	{ "by", required_argument, NULL, OPT_BY },
-	{ "fluid", required_argument, NULL, OPT_FLUID },
-	{ NULL, 0, NULL, 0 }
-};
-
-static const struct erk_spec rspec = {
-	"erident",
-	"usage: erident rheometer [--by COL] [--rate-min G] [--rate-max G]\n"
-	"       [--yield fit|mean] [--power-law] [options] < records\n"
-	"       erident rheometer --fluid herschel-bulkley [options] < records",
-	"Bingham parameters of rheometer flow curves (columns E, rate, "
-	"stress):\none row per group and field with tau_y, eta, r2 and the "
-	"number of\nrecords used; with --power-law one row per group with "
-	"tau_y = alpha E^beta\nfitted by nonlinear least squares over the "
-	"non-zero fields.",
-	"  --by COL              group the records by the text of column COL "
-	"(a\n"
-	"                        sample), as well as by field\n"
-	"  --rate-min G, --rate-max G\n"
-	"                        use the records with G_min <= |rate| <= "
-	"G_max (1/s;\n"
-	"                        default all but rate = 0)\n"
-	"  --yield fit|mean      fit (default): the Bingham line stress = "
-	"tau_y +\n"
-	"                        eta rate; mean: tau_y is the mean stress "
-	"over the\n"
-	"                        range (the dissertation's definition)\n"
-	"  --power-law           one row per group: alpha, beta of tau_y = "
-	"alpha E^beta\n"
-	"  --fluid herschel-bulkley\n"
-	"                        per group and field tau_y, K, n of stress = "
-	"tau_y +\n"
-	"                        K rate^n with standard errors, beside the "
-	"Bingham\n"
-	"                        fit (tau_y_bingham, eta_bingham, r2_bingham); "
-	"with\n"
-	"                        the power law, alpha and beta of the "
-	"Herschel-Bulkley\n"
-	"                        tau_y\n",
-	rpar, NR, ropts, NULL, opt_rheo
-};
+/* ---- groups and fields (rheometer, device) ---- */
 
 /* groups (by label) and their fields, in order of first appearance */
 struct field {
@@ -380,43 +300,8 @@ static struct group *groups;
 static size_t ngroups;
 static struct field *fields;
 static size_t nfields;
-
-static const char *const yields[] = { "fit", "mean" };
-static const char *const rheo_fluids[] = { "bingham", "herschel-bulkley" };
-
-static int
-opt_rheo(int c, const char *arg)
-{
-	switch (c) {
-	case OPT_RATE_MIN:
-	case OPT_RATE_MAX: {
-		const char *n = c == OPT_RATE_MIN ? "--rate-min" : "--rate-max";
-		double x = erk_parse_option_number(n, arg);
-
-		if (!(x >= 0))
-			erk_usage("%s: must be >= 0: '%s'", n, arg);
-		*(c == OPT_RATE_MIN ? &rate_min : &rate_max) = x;
-		return 0;
-	}
-	case OPT_YIELD:
-		yield_mean = erk_keyword("--yield", arg, yields, LEN(yields),
-		    NULL);
-		return 0;
-	case OPT_POWER:
-		power_law = 1;
-		return 0;
-	case OPT_BY:
-		bycol = erk_option_column("--by", arg);
-		return 0;
-	case OPT_FLUID:
-		rheo_hb = erk_keyword("--fluid", arg, rheo_fluids,
-		    LEN(rheo_fluids), NULL);
-		return 0;
-	}
-	return -1;
-}
-
-/* ---- groups and fields (rheometer, device) ---- */
+/* the rate window of every field's sums (rheometer --rate-min, --rate-max) */
+static double rate_min = 0, rate_max = INFINITY;
 
 static size_t
 find_group(const char *s, size_t len)
@@ -472,6 +357,123 @@ free_groups(void)
 }
 
 /* ---- rheometer ---- */
+
+
+enum { R_E, R_RATE, R_STRESS, R_GROUP, NR };
+static struct erk_param rpar[NR] = {
+	PARAM("E", DIM_FIELD, PAR_USED | PAR_REQUIRED, 0, "field"),
+	PARAM("rate", DIM_RATE, PAR_USED | PAR_REQUIRED, 0, "shear rate"),
+	PARAM("stress", DIM_PRESSURE, PAR_USED | PAR_REQUIRED, 0,
+	    "shear stress"),
+	PARAM("group", DIM_ONE, PAR_NOOPTION, 0,
+	    "the column named by --by (text)"),
+};
+
+enum { RO_G, RO_E, RO_TAU, RO_ETA, RO_R2, RO_N, RO_STATUS, NRO };
+static const char *rnames[NRO] = {
+	NULL, "E", "tau_y", "eta", "r2", "n", "status"
+};
+enum { PO_G, PO_ALPHA, PO_BETA, PO_SEA, PO_SEB, PO_R2, PO_N, PO_STATUS,
+	NPO };
+static const char *pnames[NPO] = {
+	NULL, "alpha", "beta", "se_alpha", "se_beta", "r2", "n", "status"
+};
+
+/* --fluid herschel-bulkley: tau_y, K, n per curve beside the Bingham fit */
+enum { HO_G, HO_E, HO_TAU, HO_K, HO_N, HO_SETAU, HO_SEK, HO_SEN, HO_R2,
+	HO_BTAU, HO_BETA, HO_BR2, HO_COUNT, HO_STATUS, NHO };
+static const char *hnames[NHO] = {
+	NULL, "E", "tau_y", "K", "n", "se_tau_y", "se_K", "se_n", "r2",
+	"tau_y_bingham", "eta_bingham", "r2_bingham", "count", "status"
+};
+static int rheo_hb;
+
+static int yield_mean, power_law;
+static const char *bycol;
+
+static const struct option ropts[] = {
+	{ "rate-min", required_argument, NULL, OPT_RATE_MIN },
+	{ "rate-max", required_argument, NULL, OPT_RATE_MAX },
+	{ "yield", required_argument, NULL, OPT_YIELD },
+	{ "power-law", no_argument, NULL, OPT_POWER },
+	{ "by", required_argument, NULL, OPT_BY },
+	{ "fluid", required_argument, NULL, OPT_FLUID },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct erk_spec rspec = {
+	"erident",
+	"usage: erident rheometer [--by COL] [--rate-min G] [--rate-max G]\n"
+	"       [--yield fit|mean] [--power-law] [options] < records\n"
+	"       erident rheometer --fluid herschel-bulkley [options] < records",
+	"Bingham parameters of rheometer flow curves (columns E, rate, "
+	"stress):\none row per group and field with tau_y, eta, r2 and the "
+	"number of\nrecords used; with --power-law one row per group with "
+	"tau_y = alpha E^beta\nfitted by nonlinear least squares over the "
+	"non-zero fields.",
+	"  --by COL              group the records by the text of column COL "
+	"(a\n"
+	"                        sample), as well as by field\n"
+	"  --rate-min G, --rate-max G\n"
+	"                        use the records with G_min <= |rate| <= "
+	"G_max (1/s;\n"
+	"                        default all but rate = 0)\n"
+	"  --yield fit|mean      fit (default): the Bingham line stress = "
+	"tau_y +\n"
+	"                        eta rate; mean: tau_y is the mean stress "
+	"over the\n"
+	"                        range (the dissertation's definition)\n"
+	"  --power-law           one row per group: alpha, beta of tau_y = "
+	"alpha E^beta\n"
+	"  --fluid herschel-bulkley\n"
+	"                        per group and field tau_y, K, n of stress = "
+	"tau_y +\n"
+	"                        K rate^n with standard errors, beside the "
+	"Bingham\n"
+	"                        fit (tau_y_bingham, eta_bingham, r2_bingham); "
+	"with\n"
+	"                        the power law, alpha and beta of the "
+	"Herschel-Bulkley\n"
+	"                        tau_y\n",
+	rpar, NR, ropts, NULL, opt_rheo
+};
+
+
+static const char *const yields[] = { "fit", "mean" };
+static const char *const rheo_fluids[] = { "bingham", "herschel-bulkley" };
+
+static int
+opt_rheo(int c, const char *arg)
+{
+	switch (c) {
+	case OPT_RATE_MIN:
+	case OPT_RATE_MAX: {
+		const char *n = c == OPT_RATE_MIN ? "--rate-min" : "--rate-max";
+		double x = erk_parse_option_number(n, arg);
+
+		if (!(x >= 0))
+			erk_usage("%s: must be >= 0: '%s'", n, arg);
+		*(c == OPT_RATE_MIN ? &rate_min : &rate_max) = x;
+		return 0;
+	}
+	case OPT_YIELD:
+		yield_mean = erk_keyword("--yield", arg, yields, LEN(yields),
+		    NULL);
+		return 0;
+	case OPT_POWER:
+		power_law = 1;
+		return 0;
+	case OPT_BY:
+		bycol = erk_option_column("--by", arg);
+		return 0;
+	case OPT_FLUID:
+		rheo_hb = erk_keyword("--fluid", arg, rheo_fluids,
+		    LEN(rheo_fluids), NULL);
+		return 0;
+	}
+	return -1;
+}
+
 
 /*
  * One field's fit: its IDENT_* code and yield stress *tau_y, and its row
