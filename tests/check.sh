@@ -17,30 +17,27 @@ cd "$top" || exit 2
 : "${MAKE:=make}" "${SANOPT:?}" "${SANCC:?}"
 log=$top/obj/check
 mkdir -p "$log"
-rm -f "$log"/*.log "$log"/*.status
 
-# background STAGE COMMAND...: run it, its output and status in $log; in
-# a process group of its own where setsid(1) is there, so that a failure
-# elsewhere stops it and all it started
+# background STAGE COMMAND...: run it, its output to $log/STAGE.log (its
+# process id is then $!); in a process group of its own where setsid(1)
+# is there, so that a failure elsewhere stops it and all it started
 pids=
 background() {
 	_s=$1
 	shift
 	if command -v setsid >/dev/null 2>&1; then
-		setsid sh -c '"$@" >"$0.log" 2>&1; echo $? >"$0.status"' \
-		    "$log/$_s" "$@" &
+		setsid -w "$@" >"$log/$_s.log" 2>&1 &
 	else
-		("$@" >"$log/$_s.log" 2>&1; echo $? >"$log/$_s.status") &
+		"$@" >"$log/$_s.log" 2>&1 &
 	fi
 	pids="$pids $!"
 }
-# collect STAGE: wait for it, print its output, fail if it failed
+# collect STAGE PID: wait for it, print its output, fail if it failed
 collect() {
-	while [ ! -f "$log/$1.status" ]; do
-		sleep 1
-	done
+	wait "$2"
+	_st=$?
 	cat "$log/$1.log"
-	[ "$(cat "$log/$1.status")" = 0 ] || stop
+	[ "$_st" = 0 ] || stop
 }
 halt() {
 	for _p in $pids; do
@@ -56,9 +53,11 @@ trap stop INT TERM
 trap halt EXIT
 
 background 5 sh tests/examples.sh -j"$jobs" obj
+p5=$!
 background 6 sh -c 'sh tests/property.sh obj &&
     sh tests/property.sh obj-san 4 && sh tests/rss.sh obj &&
     sh tests/valgrind.sh obj && sh scripts/check-figures.sh obj/bin'
+p6=$!
 
 echo "== check 2/6: unit tests and cases (obj)"
 $MAKE -s run-tests B=obj || stop
@@ -69,7 +68,7 @@ echo "== check 4/6: man pages: lint, options against --help, no project paths"
 { sh tests/lint-man.sh && sh tests/man-options.sh obj &&
     sh tests/man-paths.sh; } || stop
 echo "== check 5/6: the examples of the README and the man pages (obj; started with stage 2)"
-collect 5
+collect 5 "$p5"
 echo "== check 6/6: properties, memory (rss, valgrind), figures (started with stage 2)"
-collect 6
+collect 6 "$p6"
 trap - EXIT
