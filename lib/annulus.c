@@ -165,6 +165,11 @@ static void	layer(const struct geo *, int, double, double, double, int,
 static void	wall_sigma(const struct geo *, int, double, double, double,
 		    struct acc *);
 static void	flow_over(const struct geo *, double, double, struct acc *);
+static double	u_log1p(double);
+static void	bingham_piece(const struct geo *, double, double, double,
+		    double, struct acc *);
+static void	bingham_over(const struct geo *, double, double, struct acc *);
+static void	flow_in(const struct geo *, double, double, struct acc *);
 static int	setup(struct annulus *, double, double, struct geo *,
 		    double *);
 static int	fn(double, double, struct flow2_eval *, void *);
@@ -556,6 +561,113 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
 		layer(g, 1, ep > ra ? ep : ra, rb, ep, ep >= ra, A);
 }
 
+/*
+ * The Bingham fluid (c = 1) in closed form.  In a sheared piece [a, b]
+ * of stress sign s the shear rate is (tau - s tau_y)/K, so
+ *   K integral of gamma          = -p'(b^2 - a^2)/4 + C ln(b/a)
+ *                                  - s tau_y (b - a),
+ * and with the edge e of the layer (tau(e) = s tau_y) the same integrand
+ * is tau(r) - tau(e) = -(r - e)(p'/2 + C/(r e)): from e to w, d = w - e,
+ *   G(e, w) = integral of (tau - tau(e)) = -p'd^2/4 - C (u - ln(1 + u)),
+ *   H(e, w) = integral of r^2 (tau - tau(e))
+ *           = -p'd^2 (e^2/2 + 2ed/3 + d^2/4)/2 - C d^2 (1/2 + d/(3e)),
+ * u = d/e, in which nothing cancels near the edge.  The shear rate is
+ * zero at the edge, so the edges' motion adds nothing to the derivatives
+ * in p' and C: those are the integrals of -r/2 and 1/r over the piece.
+ */
+
+/* u - ln(1 + u), u > -1, to the rounding: near 0 by z = u/(2 + u),
+ * ln(1 + u) = 2 atanh z, u - ln(1 + u) = 2z^2/(1 - z) - 2(z^3/3 + z^5/5
+ * + ...), whose terms all have the sign of the first */
+static double
+u_log1p(double u)
+{
+	double z, z2, t, d, sum = 0;
+	int k;
+
+	if (u > 0.5 || u < -0.4)
+		return u - log1p(u);
+	z = u / (2 + u);
+	z2 = z * z;
+	t = z * z2;
+	for (k = 3; k < 80; k += 2) {
+		d = t / k;
+		sum += d;
+		if (fabs(d) <= 1e-17 * z2)
+			break;
+		t *= z2;
+	}
+	return 2 * z2 / (1 - z) - 2 * sum;
+}
+
+/* the piece [a, b] of stress sign s, whose layer has its edge at e (not
+ * finite: none) */
+static void
+bingham_piece(const struct geo *g, double a, double b, double e, double s,
+    struct acc *A)
+{
+	double p = g->p, C = g->C, ro2 = g->ro2, w = b - a, ab = b + a,
+	    L = log1p(w / a), I, J, da, db, k = 1 / g->K;
+
+	if (isfinite(e) && e > 0 && (fabs(e - a) <= w || fabs(e - b) <= w)) {
+		da = a - e;
+		db = b - e;
+		I = -0.25 * p * (db - da) * (db + da) - C * (u_log1p(db / e) -
+		    u_log1p(da / e));
+		J = ro2 * I + 0.5 * p * (db * db * (0.5 * e * e + 2 * e * db /
+		    3 + 0.25 * db * db) - da * da * (0.5 * e * e + 2 * e * da /
+		    3 + 0.25 * da * da)) + C * (db * db * (0.5 + db / (3 * e)) -
+		    da * da * (0.5 + da / (3 * e)));
+	} else {
+		I = -0.25 * p * w * ab + C * L - s * g->ty * w;
+		J = ro2 * I - (-0.125 * p * w * ab * (b * b + a * a) + 0.5 * C *
+		    w * ab - s * g->ty * w * (b * b + a * b + a * a) / 3);
+	}
+	I *= k;
+	J *= k;
+	A->I0 += I;
+	A->J += J;
+	A->sI0 += fabs(I);
+	A->sJ += fabs(J);
+	A->dI0[0] -= 0.25 * w * ab * k;
+	A->dI0[1] += L * k;
+	A->dJ[0] -= 0.5 * (0.5 * ro2 * w * ab - 0.25 * w * ab * (b * b + a *
+	    a)) * k;
+	A->dJ[1] += (ro2 * L - 0.5 * w * ab) * k;
+}
+
+/* flow_over() for the Bingham fluid */
+static void
+bingham_over(const struct geo *g, double ra, double rb, struct acc *A)
+{
+	double em, ep;
+
+	acc_zero(A);
+	if (!(rb > ra) || (g->p == 0 && g->C == 0))
+		return;
+	if (g->D2 < 0) {
+		bingham_piece(g, ra, rb, NAN, -1, A);
+		return;
+	}
+	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
+	ep = g->p > 0 ? (g->ty + g->D) / g->p : INFINITY;
+	if (em > ra)
+		bingham_piece(g, ra, em < rb ? em : rb, em, g->C > 0 ? 1 : -1,
+		    A);
+	if (ep < rb)
+		bingham_piece(g, ep > ra ? ep : ra, rb, ep, -1, A);
+}
+
+/* the integrals over [ra, rb]: in closed form for the Bingham fluid */
+static void
+flow_in(const struct geo *g, double ra, double rb, struct acc *A)
+{
+	if (g->c == 1)
+		bingham_over(g, ra, rb, A);
+	else
+		flow_over(g, ra, rb, A);
+}
+
 /* the canonical geometry of (p', C); *m = -1 when mirrored */
 static int
 setup(struct annulus *a, double p, double C, struct geo *g, double *m)
@@ -596,11 +708,11 @@ fn(double p, double th, struct flow2_eval *ev, void *v)
 	struct annulus *a = cx->a;
 	struct geo g;
 	struct acc A;
-	double m, C = th * cx->rm, ri = a->ri, ro = a->ro, dC, A2;
+	double m, C = th * cx->rm, ri = a->ri, ro = a->ro, A2;
 
 	if (setup(a, p, C, &g, &m) != 0)
 		return -1;
-	flow_over(&g, ri, ro, &A);
+	flow_in(&g, ri, ro, &A);
 	A2 = (ro - ri) * (ro + ri);
 	ev->F1 = a->U + m * A.I0;
 	ev->F2 = PI * (A2 * a->U + m * A.J) - cx->Q;
@@ -608,11 +720,17 @@ fn(double p, double th, struct flow2_eval *ev, void *v)
 	ev->J[0][1] = A.dI0[1] * cx->rm;
 	ev->J[1][0] = PI * A.dJ[0];
 	ev->J[1][1] = PI * A.dJ[1] * cx->rm;
-	/* the rounding of p' and C (stresses near tau_y) */
-	dC = fabs(p) * ro * ro / 2 + fabs(C) + a->tau_y * ro;
-	ev->s1 = fabs(a->U) + A.sI0 + fabs(A.dI0[0] * p) + fabs(A.dI0[1]) * dC;
-	ev->s2 = fabs(cx->Q) + PI * (A2 * fabs(a->U) + A.sJ) +
-	    PI * (fabs(A.dJ[0] * p) + fabs(A.dJ[1]) * dC);
+	/*
+	 * The rounding of the stress |tau| - tau_y = |-p'r/2 + C/r| - tau_y
+	 * in the integrals: eps times the integral of d gamma/d tau times
+	 * |p'|r/2 + |C|/r + tau_y, the last by Cauchy-Schwarz at most
+	 * tau_y sqrt(2 |dI/dp'| dI/dC) (d gamma/d tau >= 0 everywhere)
+	 */
+	ev->s1 = fabs(a->U) + A.sI0 + fabs(A.dI0[0] * p) + fabs(A.dI0[1] * C) +
+	    a->tau_y * sqrt(2 * fabs(A.dI0[0] * A.dI0[1]));
+	ev->s2 = fabs(cx->Q) + PI * (A2 * fabs(a->U) + A.sJ) + PI *
+	    (fabs(A.dJ[0] * p) + fabs(A.dJ[1] * C) + a->tau_y * sqrt(2 *
+	    fabs(A.dJ[0] * A.dJ[1])));
 	if (!(ev->s1 > 0))
 		ev->s1 = DBL_MIN;
 	if (!(ev->s2 > 0))
@@ -1081,10 +1199,10 @@ annulus_profile_at(struct annulus *a, const struct annulus_state *st,
 		goto out;
 	}
 	if (r - a->ri <= a->ro - r) {
-		flow_over(&g, a->ri, r, &A);
+		flow_in(&g, a->ri, r, &A);
 		uu = a->U + m * A.I0;
 	} else {
-		flow_over(&g, r, a->ro, &A);
+		flow_in(&g, r, a->ro, &A);
 		uu = -m * A.I0 + 0.0;	/* not -0 at the wall */
 	}
 out:

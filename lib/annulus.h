@@ -28,7 +28,8 @@
  * its plug edge, where the integrand is (s - tau_y)^(1/n) times a smooth
  * function of s: Gauss-Jacobi rules with that weight (quad.h), graded
  * panels where the smooth factor has a near singularity, Gauss-Legendre in
- * r where there is no edge.  Newton on (p', C) from the slit approximation
+ * r where there is no edge; the Bingham fluid's layers (n = 1) in closed
+ * form.  Newton on (p', C) from the slit approximation
  * (flow2.h) gives the state; the result is verified.
  */
 #ifndef ERKIT_ANNULUS_H

@@ -482,15 +482,27 @@ integrate(const struct annulus *a, long double p, long double C,
 		prev = cur;
 	}
 	bp[nb++] = a->ro;
+	/* pieces far longer than their distance from the axis (the 1/r of
+	 * the stress) in geometric steps */
 	for (j = 0; j + 1 < nb; j++)
-		tanh_sinh(bp[j], bp[j + 1], &I0, &J, S);
+		for (lo = bp[j]; lo < bp[j + 1]; lo = hi) {
+			hi = 4 * lo < bp[j + 1] ? 4 * lo : bp[j + 1];
+			tanh_sinh(lo, hi, &I0, &J, S);
+		}
 	*uro = a->U + I0;
 	*Q = PIL * (((long double)a->ro - a->ri) * ((long double)a->ro +
 	    a->ri) * a->U + J);
 }
 
+/*
+ * Random annuli of every type against integrate(): the Herschel-Bulkley
+ * fluid (a fifth of them Bingham), or (bingham) the Bingham fluid alone,
+ * whose integrals annulus.c takes in closed form; half of those are near
+ * a change of type (a thin sheared layer or a thin plug) or in a thin or
+ * thick annulus.
+ */
 static void
-test_independent(void)
+test_independent(int bingham)
 {
 	static struct annulus a;
 	struct annulus_state st;
@@ -502,11 +514,24 @@ test_independent(void)
 		a.ro = 0.005 + 0.05 * check_urand();
 		a.ri = a.ro * (0.05 + 0.94 * check_urand());
 		a.K = 0.01 + 2 * check_urand();
-		a.n = i % 5 == 0 ? 1 : 0.2 + 1.8 * check_urand();
+		a.n = bingham || i % 5 == 0 ? 1 : 0.2 + 1.8 * check_urand();
 		a.tau_y = check_urand() < 0.15 ? 0 : 5000 * check_urand();
 		a.U = check_urand() < 0.3 ? 0 : (check_urand() - 0.5) *
 		    (check_urand() < 0.5 ? 0.02 : 0.4);
 		Q = rand_Q(4);
+		if (bingham && i % 2 == 0) {
+			/* the extremes: a tiny flow (a thin sheared layer
+			 * beside a wide plug), a huge one (a thin plug), a
+			 * thin or a thick annulus */
+			if (i % 8 == 0)
+				Q *= 1e-6;
+			else if (i % 8 == 2)
+				Q *= 1e4;
+			else if (i % 8 == 4)
+				a.ri = a.ro * (1 - 1e-3 * check_urand());
+			else
+				a.ri = a.ro * 1e-4 * (0.01 + check_urand());
+		}
 		r = annulus_dpdx(&a, Q, &st);
 		CHECK(r == SLIT_OK);
 		if (r != SLIT_OK)
@@ -552,9 +577,9 @@ test_independent(void)
 		    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
-	printf("annulus, independent integration: largest relative residual "
-	    "%.2g (types %d %d %d %d)\n", emax, ntype[1], ntype[2], ntype[3],
-	    ntype[4]);
+	printf("annulus, %s, independent integration: largest relative "
+	    "residual %.2g (types %d %d %d %d)\n", bingham ? "Bingham" :
+	    "Herschel-Bulkley", emax, ntype[1], ntype[2], ntype[3], ntype[4]);
 }
 
 /*
@@ -724,7 +749,8 @@ main(int argc, char **argv)
 	test_newtonian();
 	test_buckingham();
 	test_thin();
-	test_independent();
+	test_independent(0);
+	test_independent(1);
 	test_roundtrips();
 	test_refused();
 	return check_report(argv[0]);
