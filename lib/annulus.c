@@ -126,7 +126,7 @@ struct acc {
 /* one canonical evaluation: p >= 0 (p = 0: C >= 0) */
 struct geo {
 	struct ann_rules *ru;
-	double c, K, ty, p, C, ro2;
+	double c, K, ty, p, C, ro, ro2;
 	double D2, D;
 	double ip;		/* 1/p' */
 	double sb;		/* sqrt(-2p'C) for C < 0 */
@@ -165,7 +165,9 @@ static void	layer(const struct geo *, int, double, double, double, int,
 static void	wall_sigma(const struct geo *, int, double, double, double,
 		    struct acc *);
 static void	flow_over(const struct geo *, double, double, struct acc *);
-static double	u_log1p(double);
+static void	u_log1p(double, double *, double *);
+static void	bingham_edge(const struct geo *, double, double, double *,
+		    double *);
 static void	bingham_piece(const struct geo *, double, double, double,
 		    double, struct acc *);
 static void	bingham_over(const struct geo *, double, double, struct acc *);
@@ -567,57 +569,86 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
  *   K integral of gamma          = -p'(b^2 - a^2)/4 + C ln(b/a)
  *                                  - s tau_y (b - a),
  * and with the edge e of the layer (tau(e) = s tau_y) the same integrand
- * is tau(r) - tau(e) = -(r - e)(p'/2 + C/(r e)): from e to w, d = w - e,
- *   G(e, w) = integral of (tau - tau(e)) = -p'd^2/4 - C (u - ln(1 + u)),
- *   H(e, w) = integral of r^2 (tau - tau(e))
- *           = -p'd^2 (e^2/2 + 2ed/3 + d^2/4)/2 - C d^2 (1/2 + d/(3e)),
- * u = d/e, in which nothing cancels near the edge.  The shear rate is
- * zero at the edge, so the edges' motion adds nothing to the derivatives
- * in p' and C: those are the integrals of -r/2 and 1/r over the piece.
+ * is tau(r) - tau(e) = -x (p'/2 + C/(r e)), x = r - e: from e to w,
+ * d = w - e, u = d/e,
+ *   G = integral of (tau - tau(e)) = -p'd^2/4 - C g1(u),
+ * and with the weight ro^2 - r^2 = (ro^2 - e^2) - x (2e + x),
+ *   (ro^2 - e^2) G + p'(2ed^3/3 + d^4/4)/2 + C (d^3/(3e) + e^2 g2(u)),
+ * g1(u) = u - ln(1 + u), g2(u) = ln(1 + u) - u + u^2/2: nothing cancels
+ * near the edge or in a thin annulus.  The shear rate is zero at the
+ * edge, so the edges' motion adds nothing to the derivatives in p' and
+ * C: those are the integrals of -r/2 and 1/r over the piece.
  */
 
-/* u - ln(1 + u), u > -1, to the rounding: near 0 by z = u/(2 + u),
- * ln(1 + u) = 2 atanh z, u - ln(1 + u) = 2z^2/(1 - z) - 2(z^3/3 + z^5/5
- * + ...), whose terms all have the sign of the first */
-static double
-u_log1p(double u)
+/* g1(u) and g2(u), u > -1, to the rounding: near 0 by z = u/(2 + u),
+ * ln(1 + u) = 2 atanh z = 2(z + z^3/3 + z^5/5 + ...), which makes them
+ * 2z^2/(1 - z) - 2S and 2z^3/(1 - z)^2 + 2S, S = z^3/3 + z^5/5 + ...,
+ * each a sum of terms of one sign */
+static void
+u_log1p(double u, double *g1, double *g2)
 {
-	double z, z2, t, d, sum = 0;
+	double z, z2, t, d, sum = 0, l;
 	int k;
 
-	if (u > 0.5 || u < -0.4)
-		return u - log1p(u);
+	if (u > 1 || u < -0.5) {
+		l = log1p(u);
+		*g1 = u - l;
+		*g2 = l - u + 0.5 * u * u;
+		return;
+	}
 	z = u / (2 + u);
 	z2 = z * z;
 	t = z * z2;
 	for (k = 3; k < 80; k += 2) {
 		d = t / k;
 		sum += d;
-		if (fabs(d) <= 1e-17 * z2)
+		if (fabs(d) <= 1e-17 * fabs(z * z2))
 			break;
 		t *= z2;
 	}
-	return 2 * z2 / (1 - z) - 2 * sum;
+	*g1 = 2 * z2 / (1 - z) - 2 * sum;
+	*g2 = 2 * z * z2 / ((1 - z) * (1 - z)) + 2 * sum;
 }
 
-/* the piece [a, b] of stress sign s, whose layer has its edge at e (not
- * finite: none) */
+/* the edge terms from e to w: G, and the rest of the weighted integral */
+static void
+bingham_edge(const struct geo *g, double e, double w, double *G, double *H)
+{
+	double d = w - e, d2 = d * d, g1, g2;
+
+	u_log1p(d / e, &g1, &g2);
+	*G = -0.25 * g->p * d2 - g->C * g1;
+	*H = 0.5 * g->p * d2 * d * (2 * e / 3 + 0.25 * d) + g->C * (d2 * d /
+	    (3 * e) + e * e * g2);
+}
+
+/*
+ * The piece [a, b] of stress sign s, whose layer has its edge at e (not
+ * finite: none).  A thin piece (b - a <= a) takes the edge terms from the
+ * edge when it is near, else from a, with the stress excess there,
+ * T = tau(a) - s tau_y, as a constant term; a thick one the plain closed
+ * form, in which nothing cancels then.
+ */
 static void
 bingham_piece(const struct geo *g, double a, double b, double e, double s,
     struct acc *A)
 {
 	double p = g->p, C = g->C, ro2 = g->ro2, w = b - a, ab = b + a,
-	    L = log1p(w / a), I, J, da, db, k = 1 / g->K;
+	    L = log1p(w / a), I, J, Ga, Ha, Gb, Hb, T = 0, k = 1 / g->K;
 
-	if (isfinite(e) && e > 0 && (fabs(e - a) <= w || fabs(e - b) <= w)) {
-		da = a - e;
-		db = b - e;
-		I = -0.25 * p * (db - da) * (db + da) - C * (u_log1p(db / e) -
-		    u_log1p(da / e));
-		J = ro2 * I + 0.5 * p * (db * db * (0.5 * e * e + 2 * e * db /
-		    3 + 0.25 * db * db) - da * da * (0.5 * e * e + 2 * e * da /
-		    3 + 0.25 * da * da)) + C * (db * db * (0.5 + db / (3 * e)) -
-		    da * da * (0.5 + da / (3 * e)));
+	if (w <= a) {
+		if (!(isfinite(e) && (fabs(e - a) <= w || fabs(e - b) <= w))) {
+			e = a;
+			T = -0.5 * p * a + C / a - s * g->ty;
+		}
+		Ga = Ha = Gb = Hb = 0;
+		if (e != a)
+			bingham_edge(g, e, a, &Ga, &Ha);
+		if (e != b)
+			bingham_edge(g, e, b, &Gb, &Hb);
+		I = Gb - Ga + T * w;
+		J = (g->ro - e) * (g->ro + e) * (Gb - Ga) + (Hb - Ha) + T *
+		    ((g->ro - a) * (g->ro + a) * w - a * w * w - w * w * w / 3);
 	} else {
 		I = -0.25 * p * w * ab + C * L - s * g->ty * w;
 		J = ro2 * I - (-0.125 * p * w * ab * (b * b + a * a) + 0.5 * C *
@@ -683,6 +714,7 @@ setup(struct annulus *a, double p, double C, struct geo *g, double *m)
 	g->ty = a->tau_y;
 	g->p = *m * p;
 	g->C = *m * C;
+	g->ro = a->ro;
 	g->ro2 = a->ro * a->ro;
 	g->ip = 1 / g->p;
 	g->D2 = g->ty * g->ty + 2 * g->p * g->C;

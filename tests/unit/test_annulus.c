@@ -496,13 +496,14 @@ integrate(const struct annulus *a, long double p, long double C,
 
 /*
  * Random annuli of every type against integrate(): the Herschel-Bulkley
- * fluid (a fifth of them Bingham), or (bingham) the Bingham fluid alone,
- * whose integrals annulus.c takes in closed form; half of those are near
- * a change of type (a thin sheared layer or a thin plug) or in a thin or
- * thick annulus.
+ * fluid, a fifth of them Bingham (mode 0); then with half of them at the
+ * extremes, near a change of type (a thin sheared layer or a thin plug)
+ * or in a thin or a thick annulus: Herschel-Bulkley (mode 1), and the
+ * Bingham fluid alone (mode 2), whose integrals annulus.c takes in closed
+ * form.
  */
 static void
-test_independent(int bingham)
+test_independent(int mode)
 {
 	static struct annulus a;
 	struct annulus_state st;
@@ -510,16 +511,16 @@ test_independent(int bingham)
 	double Q, eu, eq, tol, kap, u, tau, g, emax = 0;
 	int i, r, ntype[5] = { 0 };
 
-	for (i = 0; i < 400; i++) {
+	for (i = 0; i < (mode == 2 ? 1000 : 400); i++) {
 		a.ro = 0.005 + 0.05 * check_urand();
 		a.ri = a.ro * (0.05 + 0.94 * check_urand());
 		a.K = 0.01 + 2 * check_urand();
-		a.n = bingham || i % 5 == 0 ? 1 : 0.2 + 1.8 * check_urand();
+		a.n = mode == 2 || i % 5 == 0 ? 1 : 0.2 + 1.8 * check_urand();
 		a.tau_y = check_urand() < 0.15 ? 0 : 5000 * check_urand();
 		a.U = check_urand() < 0.3 ? 0 : (check_urand() - 0.5) *
 		    (check_urand() < 0.5 ? 0.02 : 0.4);
 		Q = rand_Q(4);
-		if (bingham && i % 2 == 0) {
+		if (mode > 0 && i % 2 == 0) {
 			/* the extremes: a tiny flow (a thin sheared layer
 			 * beside a wide plug), a huge one (a thin plug), a
 			 * thin or a thick annulus */
@@ -571,15 +572,18 @@ test_independent(int bingham)
 		Ct = st.C;
 		annulus_profile_at(&a, &st, 0.7 * a.ri + 0.3 * a.ro, &u, &tau,
 		    &g);
-		kap = fabs(tau) - a.tau_y > 0 ? fabs(tau) / (fabs(tau) -
-		    a.tau_y) / a.n : 0;
+		kap = fabs(tau) - a.tau_y > 0 ? (fabs(0.5 * st.dpdx * (0.7 *
+		    a.ri + 0.3 * a.ro)) + fabs(st.C / (0.7 * a.ri + 0.3 *
+		    a.ro)) + a.tau_y) / (fabs(tau) - a.tau_y) / a.n : 0;
 		CHECK_NEAR(g, (double)gam_t(0.7 * a.ri + 0.3 * a.ro),
 		    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
 	printf("annulus, %s, independent integration: largest relative "
-	    "residual %.2g (types %d %d %d %d)\n", bingham ? "Bingham" :
-	    "Herschel-Bulkley", emax, ntype[1], ntype[2], ntype[3], ntype[4]);
+	    "residual %.2g (types %d %d %d %d)\n", mode == 0 ? "Herschel-"
+	    "Bulkley and Bingham" : mode == 1 ? "Herschel-Bulkley at the "
+	    "extremes" : "Bingham at the extremes", emax, ntype[1], ntype[2],
+	    ntype[3], ntype[4]);
 }
 
 /*
@@ -750,8 +754,10 @@ main(int argc, char **argv)
 	test_buckingham();
 	test_thin();
 	test_independent(0);
-	test_independent(1);
 	test_roundtrips();
 	test_refused();
+	/* last, so that the cases above see the random numbers they did */
+	test_independent(1);
+	test_independent(2);
 	return check_report(argv[0]);
 }
