@@ -184,6 +184,7 @@ static int	at_p(struct annulus *, double, double, struct annulus_state *,
 static double	q_of(double, void *);
 static int	scan_roots(struct pctx *, const double *, int, double,
 		    double *);
+static int	fits_root(const struct pctx *, double);
 static int	scan_solve(const struct annulus *, double, double, int,
 		    const double *, int, double *);
 static double	stress_scale(const struct annulus *, double, double);
@@ -1077,7 +1078,7 @@ static int
 scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 {
 	double f[SCAN_MAX], r, fmax = -INFINITY;
-	int i, nroot = 0, flat = 0;
+	int i, nroot = 0, flat = 0, ok, prev = 0;
 
 	*root = NAN;
 	for (i = 0; i < nx; i++) {
@@ -1088,12 +1089,15 @@ scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 		if (f[i] > fmax)
 			fmax = f[i];
 		if (fabs(f[i]) <= sc) {
-			if (i > 0 && fabs(f[i - 1]) <= sc)
+			ok = fits_root(pc, x[i]);
+			if (ok && prev)
 				flat = 1;
-			if (nroot++ == 0)
+			if (ok && nroot++ == 0)
 				*root = x[i];
+			prev = ok;
 			continue;
 		}
+		prev = 0;
 		if (i == 0 || fabs(f[i - 1]) <= sc || (f[i] > 0) == (f[i - 1] >
 		    0))
 			continue;
@@ -1101,12 +1105,37 @@ scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 		if (root_brent_fab(q_of, pc, x[i - 1], f[i - 1], x[i], f[i], 0,
 		    200, &r) != ROOT_OK || pc->bad)
 			return SLIT_ENOCONV;
-		if (nroot++ == 0)
+		if (fits_root(pc, r) && nroot++ == 0)
 			*root = r;
 	}
 	if (nroot == 0)
 		return fmax < 0 ? SLIT_ELOW : SLIT_EHIGH;
 	return nroot > 1 || flat ? SLIT_ENOTUNIQUE : SLIT_OK;
+}
+
+/*
+ * Whether the value x of the unknown gives the measured p' back through
+ * the forward solve: a root of Q(x) - Q can be the rounding's, where the
+ * flow at a fixed p' is too steep in the stress to be computed (a
+ * consistency so small that the shear rates reach 1e40 /s)
+ */
+static int
+fits_root(const struct pctx *pc, double x)
+{
+	struct annulus w = pc->a;
+	struct annulus_state st;
+	double h = w.ro - w.ri;
+
+	if (pc->lnK)
+		w.K = exp(x);
+	else
+		w.tau_y = x;
+	if (annulus_dpdx(&w, pc->Q, &st) != SLIT_OK)
+		return 0;
+	if (st.type == SLIT_NO_FLOW)
+		return 1;
+	return fabs(st.dpdx - pc->dpdx) <= 1e-8 * (fabs(pc->dpdx) + 2 *
+	    (stress_scale(&w, pc->dpdx, w.K) + w.tau_y) / h);
 }
 
 /* a stress scale of the flow at p' */

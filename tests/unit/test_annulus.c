@@ -654,6 +654,22 @@ test_roundtrips(void)
 		CHECK(fits(&w, Q, st.dpdx));
 		nk++;
 	}
+	/*
+	 * n = 0.32 with a sliding wall: below K ~ 1e-8 the flow at a fixed
+	 * p' is the rounding's (shear rates of 1e40 /s), and it crossed Q
+	 * at K = 2.7e-15; only the true K fits
+	 */
+	a.n = 0.32254104953533524;
+	a.ri = 0.048659093032469916;
+	a.ro = 0.053638353169868584;
+	a.K = 1.342587111218591;
+	a.tau_y = 4766.8393768064461;
+	a.U = 0.021534025939536669;
+	Q = 4.1223064551637425e-07;
+	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+	w = a;
+	CHECK(annulus_solve_K(&w, Q, st.dpdx, &x, &st2) == SLIT_OK);
+	CHECK_NEAR(x, a.K, 1e-9);
 	/* the fixed walls: always one value */
 	a.U = 0;
 	a.ri = 0.009;
