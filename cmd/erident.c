@@ -618,6 +618,11 @@ run_rheometer(int argc, char **argv)
 	e.readonly = 1;
 	if (!erk_open(&e))
 		return erk_close(&e);
+	if (bycol && rpar[R_GROUP].col >= 0 && rpar[R_GROUP].col ==
+	    rpar[R_E].col)
+		erk_usage("--by %s: that is the field's column, by which the "
+		    "records are grouped anyway; --by names another (a "
+		    "sample's)", bycol);
 	if (power_law)
 		erk_columns(&e, pnames, NPO);
 	else if (rheo_hb)
