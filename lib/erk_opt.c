@@ -642,7 +642,7 @@ find_param(const struct erk_spec *spec, const char *name, size_t n)
 static void
 help(const struct erk_spec *spec)
 {
-	size_t i;
+	size_t i, nopt;
 	char opt[40];
 
 	printf("%s\n", spec->synopsis);
@@ -650,10 +650,15 @@ help(const struct erk_spec *spec)
 		printf("\n%s\n", spec->about);
 	if (spec->options)
 		printf("\nOptions:\n%s", spec->options);
-	if (spec->npar > 0)
+	for (i = 0, nopt = 0; i < spec->npar; i++)
+		nopt += !(spec->par[i].flags & PAR_NOOPTION);
+	if (spec->npar > 0 && nopt > 0)
 		printf("\nQuantities: each from the column of that name, or "
 		    "from --NAME VALUE\nfor every record (never both); units "
 		    "as shown unless --unit says:\n");
+	else if (spec->npar > 0)
+		printf("\nQuantities: each from the column of that name; "
+		    "units as shown unless\n--unit says:\n");
 	for (i = 0; i < spec->npar; i++) {
 		const struct erk_param *p = &spec->par[i];
 
