@@ -246,7 +246,7 @@ for pg in "$@"; do
 done
 [ -n "$none" ] && echo "examples: no examples in:$none"
 if [ -n "$skipped" ]; then
-	echo "examples: skipped, without the measured records ($ERKIT_DATA_HINT) or a command:$skipped"
+	echo "examples: skipped, each with why (data: without the measured records, $ERKIT_DATA_HINT; slow(check-all): run by make check-all; else the command it needs):$skipped"
 fi
 echo "examples ($(basename "$B")): $blocks blocks; pages $pass passed, $fail failed"
 [ $fail -eq 0 ]
