@@ -165,9 +165,9 @@ static void	layer(const struct geo *, int, double, double, double, int,
 static void	wall_sigma(const struct geo *, int, double, double, double,
 		    struct acc *);
 static void	flow_over(const struct geo *, double, double, struct acc *);
-static void	u_log1p(double, double *, double *);
+static void	u_log1p(double, double *, double *, double *);
 static void	bingham_edge(const struct geo *, double, double, double *,
-		    double *);
+		    double *, double *);
 static void	bingham_piece(const struct geo *, double, double, double,
 		    double, struct acc *);
 static void	bingham_over(const struct geo *, double, double, struct acc *);
@@ -581,20 +581,20 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
  * C: those are the integrals of -r/2 and 1/r over the piece.
  */
 
-/* g1(u) and g2(u), u > -1, to the rounding: near 0 by z = u/(2 + u),
- * ln(1 + u) = 2 atanh z = 2(z + z^3/3 + z^5/5 + ...), which makes them
- * 2z^2/(1 - z) - 2S and 2z^3/(1 - z)^2 + 2S, S = z^3/3 + z^5/5 + ...,
- * each a sum of terms of one sign */
+/* g1(u) and g2(u), u > -1, to the rounding, and ln(1 + u): near 0 by
+ * z = u/(2 + u), ln(1 + u) = 2 atanh z = 2(z + z^3/3 + z^5/5 + ...),
+ * which makes them 2z^2/(1 - z) - 2S and 2z^3/(1 - z)^2 + 2S,
+ * S = z^3/3 + z^5/5 + ..., each a sum of terms of one sign */
 static void
-u_log1p(double u, double *g1, double *g2)
+u_log1p(double u, double *g1, double *g2, double *l)
 {
-	double z, z2, t, d, sum = 0, l;
+	double z, z2, t, d, sum = 0;
 	int k;
 
 	if (u > 1 || u < -0.5) {
-		l = log1p(u);
-		*g1 = u - l;
-		*g2 = l - u + 0.5 * u * u;
+		*l = log1p(u);
+		*g1 = u - *l;
+		*g2 = *l - u + 0.5 * u * u;
 		return;
 	}
 	z = u / (2 + u);
@@ -609,15 +609,18 @@ u_log1p(double u, double *g1, double *g2)
 	}
 	*g1 = 2 * z2 / (1 - z) - 2 * sum;
 	*g2 = 2 * z * z2 / ((1 - z) * (1 - z)) + 2 * sum;
+	*l = 2 * (z + sum);
 }
 
-/* the edge terms from e to w: G, and the rest of the weighted integral */
+/* the edge terms from e to w: G, the rest of the weighted integral, and
+ * ln(w/e) */
 static void
-bingham_edge(const struct geo *g, double e, double w, double *G, double *H)
+bingham_edge(const struct geo *g, double e, double w, double *G, double *H,
+    double *l)
 {
 	double d = w - e, d2 = d * d, g1, g2;
 
-	u_log1p(d / e, &g1, &g2);
+	u_log1p(d / e, &g1, &g2, l);
 	*G = -0.25 * g->p * d2 - g->C * g1;
 	*H = 0.5 * g->p * d2 * d * (2 * e / 3 + 0.25 * d) + g->C * (d2 * d /
 	    (3 * e) + e * e * g2);
@@ -634,23 +637,25 @@ static void
 bingham_piece(const struct geo *g, double a, double b, double e, double s,
     struct acc *A)
 {
-	double p = g->p, C = g->C, ro2 = g->ro2, w = b - a, ab = b + a,
-	    L = log1p(w / a), I, J, Ga, Ha, Gb, Hb, T = 0, k = 1 / g->K;
+	double p = g->p, C = g->C, ro2 = g->ro2, w = b - a, ab = b + a, L, I,
+	    J, Ga, Ha, La, Gb, Hb, Lb, T = 0, k = 1 / g->K;
 
 	if (w <= a) {
 		if (!(isfinite(e) && (fabs(e - a) <= w || fabs(e - b) <= w))) {
 			e = a;
 			T = -0.5 * p * a + C / a - s * g->ty;
 		}
-		Ga = Ha = Gb = Hb = 0;
+		Ga = Ha = La = Gb = Hb = Lb = 0;
 		if (e != a)
-			bingham_edge(g, e, a, &Ga, &Ha);
+			bingham_edge(g, e, a, &Ga, &Ha, &La);
 		if (e != b)
-			bingham_edge(g, e, b, &Gb, &Hb);
+			bingham_edge(g, e, b, &Gb, &Hb, &Lb);
+		L = Lb - La;
 		I = Gb - Ga + T * w;
 		J = (g->ro - e) * (g->ro + e) * (Gb - Ga) + (Hb - Ha) + T *
 		    ((g->ro - a) * (g->ro + a) * w - a * w * w - w * w * w / 3);
 	} else {
+		L = log1p(w / a);
 		I = -0.25 * p * w * ab + C * L - s * g->ty * w;
 		J = ro2 * I - (-0.125 * p * w * ab * (b * b + a * a) + 0.5 * C *
 		    w * ab - s * g->ty * w * (b * b + a * b + a * a) / 3);
