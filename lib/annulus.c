@@ -170,8 +170,6 @@ static void	bingham_edge(const struct geo *, double, double, double *,
 		    double *, double *);
 static void	bingham_piece(const struct geo *, double, double, double,
 		    double, struct acc *);
-static void	bingham_over(const struct geo *, double, double, struct acc *);
-static void	flow_in(const struct geo *, double, double, struct acc *);
 static int	setup(struct annulus *, double, double, struct geo *,
 		    double *);
 static int	fn(double, double, struct flow2_eval *, void *);
@@ -507,7 +505,8 @@ wall_sigma(const struct geo *g, int outer, double s, double rw, double sgn,
 
 /*
  * A layer over [ra, rb] whose plug edge is e (inner layer: e >= rb, outer
- * layer: e <= ra); real: the edge is the end of the range.
+ * layer: e <= ra); real: the edge is the end of the range.  The Bingham
+ * fluid's in closed form (bingham_piece()).
  */
 static void
 layer(const struct geo *g, int outer, double ra, double rb, double e,
@@ -517,6 +516,10 @@ layer(const struct geo *g, int outer, double ra, double rb, double e,
 	struct acc B;
 
 	s = outer ? -1 : (g->C > 0 ? 1 : -1);
+	if (g->c == 1) {
+		bingham_piece(g, ra, rb, e, s, A);
+		return;
+	}
 	sgn = outer ? -1 : s;
 	if (real) {
 		wall_sigma(g, outer, s, outer ? rb : ra, sgn, A);
@@ -553,7 +556,10 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
 	if (!(rb > ra) || (g->p == 0 && g->C == 0))
 		return;
 	if (g->D2 < 0) {
-		gl_r(g, ra, rb, A, 0);
+		if (g->c == 1)
+			bingham_piece(g, ra, rb, NAN, -1, A);
+		else
+			gl_r(g, ra, rb, A, 0);
 		return;
 	}
 	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
@@ -673,38 +679,6 @@ bingham_piece(const struct geo *g, double a, double b, double e, double s,
 	A->dJ[1] += (ro2 * L - 0.5 * w * ab) * k;
 }
 
-/* flow_over() for the Bingham fluid */
-static void
-bingham_over(const struct geo *g, double ra, double rb, struct acc *A)
-{
-	double em, ep;
-
-	acc_zero(A);
-	if (!(rb > ra) || (g->p == 0 && g->C == 0))
-		return;
-	if (g->D2 < 0) {
-		bingham_piece(g, ra, rb, NAN, -1, A);
-		return;
-	}
-	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
-	ep = g->p > 0 ? (g->ty + g->D) / g->p : INFINITY;
-	if (em > ra)
-		bingham_piece(g, ra, em < rb ? em : rb, em, g->C > 0 ? 1 : -1,
-		    A);
-	if (ep < rb)
-		bingham_piece(g, ep > ra ? ep : ra, rb, ep, -1, A);
-}
-
-/* the integrals over [ra, rb]: in closed form for the Bingham fluid */
-static void
-flow_in(const struct geo *g, double ra, double rb, struct acc *A)
-{
-	if (g->c == 1)
-		bingham_over(g, ra, rb, A);
-	else
-		flow_over(g, ra, rb, A);
-}
-
 /* the canonical geometry of (p', C); *m = -1 when mirrored */
 static int
 setup(struct annulus *a, double p, double C, struct geo *g, double *m)
@@ -750,7 +724,7 @@ fn(double p, double th, struct flow2_eval *ev, void *v)
 
 	if (setup(a, p, C, &g, &m) != 0)
 		return -1;
-	flow_in(&g, ri, ro, &A);
+	flow_over(&g, ri, ro, &A);
 	A2 = (ro - ri) * (ro + ri);
 	ev->F1 = a->U + m * A.I0;
 	ev->F2 = PI * (A2 * a->U + m * A.J) - cx->Q;
@@ -1265,10 +1239,10 @@ annulus_profile_at(struct annulus *a, const struct annulus_state *st,
 		goto out;
 	}
 	if (r - a->ri <= a->ro - r) {
-		flow_in(&g, a->ri, r, &A);
+		flow_over(&g, a->ri, r, &A);
 		uu = a->U + m * A.I0;
 	} else {
-		flow_in(&g, r, a->ro, &A);
+		flow_over(&g, r, a->ro, &A);
 		uu = -m * A.I0 + 0.0;	/* not -0 at the wall */
 	}
 out:
