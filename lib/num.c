@@ -65,7 +65,8 @@ static int	 fields(double, uint64_t *, uint32_t *);
 static struct decimal shortest(uint64_t, uint32_t);
 static int	 declen(uint64_t);
 static void	 put_digits(char *, uint64_t, int);
-static void	 put8(char *, uint32_t);
+static uint64_t	 digits8(uint32_t);
+static void	 store8(char *, uint64_t);
 static int	 layout(char *, int, uint64_t, int, int, int);
 static int	 special(char *, int, uint64_t);
 static int	 parse_special(const char *, const char *, int, double *);
@@ -155,9 +156,12 @@ static uint64_t
 mulshift64(uint64_t m, const uint64_t *mul, int32_t j)
 {
 	u128 b0 = (u128)m * mul[0];
-	u128 b2 = (u128)m * mul[1];
+	u128 s = (b0 >> 64) + (u128)m * mul[1];
+	uint32_t sh = (uint32_t)j - 64;
 
-	return (uint64_t)(((b0 >> 64) + b2) >> (j - 64));
+	/* 54 <= sh <= 61 for every exponent (tests/unit/test_num.c), so a
+	   64-bit funnel shift: cheaper than a general 128-bit one */
+	return (uint64_t)s >> sh | (uint64_t)(s >> 64) << (64 - sh);
 }
 
 /* divide the bounds by p; was the removed part of vr at least half? */
@@ -291,20 +295,31 @@ d2d(uint64_t mant, uint32_t ex)
 		/*
 		 * Common case: only the highest removed digit decides the
 		 * rounding, and since "the interval holds a number with k
-		 * fewer digits" is monotone in k, the digits can go in
-		 * chunks of 8, 4, 2, 1 (short outputs are typical of data).
+		 * fewer digits" is monotone in k, any search for the largest
+		 * such k will do.  Computed values lose 1 to 3 digits (tried
+		 * first: 2, then 1); short outputs (data) lose many, which go
+		 * in chunks of 8, 4, 2 once 4 are seen to go.
 		 */
-		while (vp / 100000000 > vm / 100000000) {
-			roundup = drop(&vr, &vp, &vm, 100000000);
-			removed += 8;
-		}
-		if (vp / 10000 > vm / 10000) {
-			roundup = drop(&vr, &vp, &vm, 10000);
-			removed += 4;
-		}
 		if (vp / 100 > vm / 100) {
 			roundup = drop(&vr, &vp, &vm, 100);
 			removed += 2;
+			if (vp / 100 > vm / 100) {
+				roundup = drop(&vr, &vp, &vm, 100);
+				removed += 2;
+				while (vp / 100000000 > vm / 100000000) {
+					roundup = drop(&vr, &vp, &vm,
+					    100000000);
+					removed += 8;
+				}
+				if (vp / 10000 > vm / 10000) {
+					roundup = drop(&vr, &vp, &vm, 10000);
+					removed += 4;
+				}
+				if (vp / 100 > vm / 100) {
+					roundup = drop(&vr, &vp, &vm, 100);
+					removed += 2;
+				}
+			}
 		}
 		if (vp / 10 > vm / 10) {
 			roundup = drop(&vr, &vp, &vm, 10);
@@ -355,55 +370,75 @@ declen(uint64_t v)
 	return t + 1 - (v < pow10_u64[t]);
 }
 
-/* exactly 8 digits of v < 10^8, leading zeros included */
-static void
-put8(char *d, uint32_t v)
+/*
+ * The 8 digits of v < 10^8, leading zeros included, as ASCII bytes in a
+ * 64-bit word whose lowest byte is the first digit: four 2-digit lanes
+ * (SWAR), each divided by 10 and 100 with multiplications exact for
+ * lanes below 10^4 (10486 / 2^20) and 100 (103 / 2^10).
+ */
+static inline uint64_t
+digits8(uint32_t v)
 {
-	uint32_t hi = v / 10000, lo = v % 10000;
+	uint64_t hi = v / 10000, x, t, h;
 
-	memcpy(d, digits2 + 2 * (hi / 100), 2);
-	memcpy(d + 2, digits2 + 2 * (hi % 100), 2);
-	memcpy(d + 4, digits2 + 2 * (lo / 100), 2);
-	memcpy(d + 6, digits2 + 2 * (lo % 100), 2);
+	x = hi | (uint64_t)(v - hi * 10000) << 32;
+	t = (x * 10486 >> 20) & (UINT64_C(0x7f) << 32 | 0x7f);
+	h = (x - 100 * t) << 16 | t;
+	t = (h * 103 >> 10) & UINT64_C(0x000f000f000f000f);
+	return ((h - 10 * t) << 8 | t) + UINT64_C(0x3030303030303030);
 }
 
-/* the n digits of v (10^(n-1) <= v < 10^n, n <= 17) into d[0..n) */
+/* the 8 bytes of w at d, lowest first (one store on little-endian) */
+static inline void
+store8(char *d, uint64_t w)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	memcpy(d, &w, 8);
+#else
+	d[0] = (char)w;
+	d[1] = (char)(w >> 8);
+	d[2] = (char)(w >> 16);
+	d[3] = (char)(w >> 24);
+	d[4] = (char)(w >> 32);
+	d[5] = (char)(w >> 40);
+	d[6] = (char)(w >> 48);
+	d[7] = (char)(w >> 56);
+#endif
+}
+
+/*
+ * The n digits of v (v < 10^n, n <= 17, leading zeros written) into
+ * d[0..n); for n < 8 the bytes d[n..8) are overwritten too (with NULs).
+ */
 static void
 put_digits(char *d, uint64_t v, int n)
 {
-	char *p = d + n;
-	uint32_t v32, r;
+	uint64_t hi, top;
 
-	if (v >> 32 != 0) {
-		/* v < 10^17, so one 8-digit chunk leaves v < 2^32 */
-		uint64_t hi = v / 100000000;
-
-		p -= 8;
-		put8(p, (uint32_t)(v - hi * 100000000));
-		v = hi;
+	if (n <= 8) {
+		store8(d, digits8((uint32_t)v) >> 8 * (8 - n));
+		return;
 	}
-	v32 = (uint32_t)v;
-	while (v32 >= 100) {
-		r = v32 % 100;
-		v32 /= 100;
-		p -= 2;
-		memcpy(p, digits2 + 2 * r, 2);
+	hi = v / 100000000;
+	if (n <= 16)
+		store8(d, digits8((uint32_t)hi) >> 8 * (16 - n));
+	else {
+		top = hi / 100000000;
+		d[0] = (char)('0' + top);
+		store8(d + 1, digits8((uint32_t)(hi - top * 100000000)));
 	}
-	if (v32 >= 10) {
-		p -= 2;
-		memcpy(p, digits2 + 2 * v32, 2);
-	} else
-		*--p = (char)('0' + v32);
+	store8(d + n - 8, digits8((uint32_t)(v - hi * 100000000)));
 }
 
 /*
  * Write m (n digits, no trailing zeros) as %g would with its exponent x
  * (of the leading digit): fixed when -4 <= x < fixmax, else scientific.
+ * Bytes of buf after the NUL may be overwritten (within NUM_BUFSZ).
  */
 static int
 layout(char *buf, int neg, uint64_t m, int n, int x, int fixmax)
 {
-	char *p = buf;
+	char *p = buf, d[32];
 
 	if (neg)
 		*p++ = '-';
@@ -414,16 +449,18 @@ layout(char *buf, int neg, uint64_t m, int n, int x, int fixmax)
 			put_digits(p, m, n);
 			p += n;
 		} else if (x >= n - 1) {
+			/* x < 17: at most 16 zeros */
 			put_digits(p, m, n);
-			p += n;
-			memset(p, '0', (size_t)(x - n + 1));
-			p += x - n + 1;
+			memcpy(p + n, "0000000000000000", 16);
+			p += x + 1;
 		} else {
-			/* digits one place right, then the integer part
-			 * (at most 16 bytes) back over the gap */
-			put_digits(p + 1, m, n);
-			memmove(p, p + 1, (size_t)x + 1);
+			/* n <= 17 digits with a point after x + 1 <= 16 of
+			   them: two fixed 16-byte copies */
+			memset(d, 0, sizeof(d));
+			put_digits(d, m, n);
+			memcpy(p, d, 16);
 			p[x + 1] = '.';
+			memcpy(p + x + 2, d + x + 1, 16);
 			p += n + 1;
 		}
 	} else {
