@@ -786,8 +786,12 @@ write_record(struct erk *e, int asis)
 	for (i = 0; i < e->impl.nout; i++) {
 		if ((!asis && e->impl.orepl[i] >= 0) || e->impl.onames[i] == NULL)
 			continue;
-		rec_sep(&e->impl.out);
-		put_cell(e, &e->impl.cells[i]);
+		if (e->impl.cells[i].kind == CELL_NUM)
+			rec_sep_num(&e->impl.out, e->impl.cells[i].x);
+		else {
+			rec_sep(&e->impl.out);
+			put_cell(e, &e->impl.cells[i]);
+		}
 	}
 	rec_eol(&e->impl.out);
 }

@@ -78,6 +78,8 @@ static int	 convert(const struct digits *, uint64_t, int64_t, int,
 static int	 convert_long(const struct digits *, double *);
 static int	 slow_convert(const struct digits *, double *);
 static int	 is_digit(char);
+static int64_t	 digits8_value(const char *);
+static const char *scan_digits(const char *, const char *, uint64_t *);
 static double	 bits2d(uint64_t);
 
 static const char digits2[201] =
@@ -835,6 +837,57 @@ is_digit(char c)
 	return (unsigned char)(c - '0') < 10;
 }
 
+/*
+ * Eight ASCII digits at p as one number, or -1 when they are not all
+ * digits (SWAR, after Lemire: each byte tested and combined in place).
+ */
+static int64_t
+digits8_value(const char *p)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	uint64_t v;
+
+	memcpy(&v, p, 8);
+	/* every byte in '0'..'9': no high bit after +0x46, none below '0' */
+	if (((v + UINT64_C(0x4646464646464646)) |
+	    (v - UINT64_C(0x3030303030303030))) & UINT64_C(0x8080808080808080))
+		return -1;
+	v -= UINT64_C(0x3030303030303030);
+	v = v * 10 + (v >> 8);		/* 2-digit values in even bytes */
+	v = ((v & UINT64_C(0x000000ff000000ff)) * UINT64_C(0x000f424000000064) +
+	    (v >> 16 & UINT64_C(0x000000ff000000ff)) *
+	    UINT64_C(0x0000271000000001)) >> 32;
+	return (int64_t)(uint32_t)v;
+#else
+	(void)p;
+	return -1;
+#endif
+}
+
+/*
+ * The digits from p on, into *w (times 10 for each): eight at a time
+ * while eight follow (long outputs of other programs), then one at a
+ * time.  Returns where they end.
+ */
+static inline const char *
+scan_digits(const char *p, const char *end, uint64_t *w)
+{
+	uint64_t v = *w;
+	int64_t v8;
+	unsigned d;
+
+	while (end - p >= 8 && (v8 = digits8_value(p)) >= 0) {
+		v = v * 100000000 + (uint64_t)v8;
+		p += 8;
+	}
+	while (p < end && (d = (unsigned)(unsigned char)*p - '0') < 10) {
+		v = v * 10 + d;
+		p++;
+	}
+	*w = v;
+	return p;
+}
+
 int
 num_parse(const char *s, size_t len, double *out)
 {
@@ -842,6 +895,7 @@ num_parse(const char *s, size_t len, double *out)
 	const char *p = s, *end = s + len;
 	uint64_t w = 0;
 	int eneg = 0;
+	double x;
 
 	if (len == 0)
 		return NUM_EMPTY;
@@ -855,14 +909,14 @@ num_parse(const char *s, size_t len, double *out)
 	if (!is_digit(*p) && *p != '.')
 		return parse_special(p, end, ds.neg, out);
 	/* w wraps for more than 19 digits; convert_long starts over then */
-	for (ds.ip = p; p < end && is_digit(*p); p++)
-		w = w * 10 + (uint64_t)(*p - '0');
+	ds.ip = p;
+	p = scan_digits(p, end, &w);
 	ds.ni = (size_t)(p - ds.ip);
 	ds.fp = NULL;
 	ds.nf = 0;
 	if (p < end && *p == '.') {
-		for (ds.fp = ++p; p < end && is_digit(*p); p++)
-			w = w * 10 + (uint64_t)(*p - '0');
+		ds.fp = ++p;
+		p = scan_digits(p, end, &w);
 		ds.nf = (size_t)(p - ds.fp);
 	}
 	if (ds.ni + ds.nf == 0)
@@ -886,5 +940,19 @@ num_parse(const char *s, size_t len, double *out)
 		return NUM_BAD;
 	if (ds.ni + ds.nf > 19)
 		return convert_long(&ds, out);
+#if FLT_EVAL_METHOD == 0
+	/* convert's first exit, for the common short decimal */
+	if (w <= UINT64_C(1) << 53 && ds.ex - (int64_t)ds.nf >= -22 &&
+	    ds.ex - (int64_t)ds.nf <= 22) {
+		x = (double)w;
+		x = ds.ex < (int64_t)ds.nf ?
+		    x / pow10_dbl[(int64_t)ds.nf - ds.ex] :
+		    x * pow10_dbl[ds.ex - (int64_t)ds.nf];
+		*out = ds.neg ? -x : x;
+		return NUM_OK;
+	}
+#else
+	(void)x;
+#endif
 	return convert(&ds, w, ds.ex - (int64_t)ds.nf, 0, out);
 }

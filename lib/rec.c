@@ -23,11 +23,14 @@ static size_t	fill(struct rec_reader *);
 static int	read_line(struct rec_reader *);
 static void	raw_append(struct rec_reader *, const char *, size_t);
 static size_t	val_append(struct rec_reader *, const char *, size_t);
+static void	more_fields(struct rec_reader *);
 static void	add_field(struct rec_reader *, size_t, size_t, size_t, size_t);
 static int	split_csv(struct rec_reader *);
 static int	split_tsv(struct rec_reader *);
 static void	finish_fields(struct rec_reader *);
+static void	wgrow(struct rec_writer *, size_t);
 static void	wreserve(struct rec_writer *, size_t);
+static size_t	put_num(const struct rec_writer *, char *, double);
 
 void (*rec_write_failed)(int);
 
@@ -112,6 +115,7 @@ raw_append(struct rec_reader *r, const char *s, size_t n)
 	if (r->rawlen + n + 1 > r->rawcap) {
 		r->rawcap = grow(r->rawcap, r->rawlen + n + 1, 256);
 		r->raw = xrealloc(r->raw, r->rawcap);
+		r->moved = 1;
 	}
 	memcpy(r->raw + r->rawlen, s, n);
 	r->rawlen += n;
@@ -126,35 +130,50 @@ val_append(struct rec_reader *r, const char *s, size_t n)
 	if (r->vallen + n > r->valcap) {
 		r->valcap = grow(r->valcap, r->vallen + n, 256);
 		r->val = xrealloc(r->val, r->valcap);
+		r->moved = 1;
 	}
 	memcpy(r->val + r->vallen, s, n);
 	r->vallen += n;
 	return off;
 }
 
-/* vo is an offset into raw, or INVAL|offset into val. */
 static void
+more_fields(struct rec_reader *r)
+{
+	r->fcap = grow(r->fcap, r->nf + 1, 16);
+	r->f = xrealloc(r->f, r->fcap * sizeof(*r->f));
+	r->voff = xrealloc(r->voff, r->fcap * sizeof(*r->voff));
+}
+
+/*
+ * vo is an offset into raw, or INVAL|offset into val.  The value's pointer
+ * is set now, and again by finish_fields if raw or val moved since.
+ */
+static inline void
 add_field(struct rec_reader *r, size_t roff, size_t rlen, size_t vo,
     size_t vlen)
 {
-	if (r->nf == r->fcap) {
-		r->fcap = grow(r->fcap, r->nf + 1, 16);
-		r->f = xrealloc(r->f, r->fcap * sizeof(*r->f));
-		r->voff = xrealloc(r->voff, r->fcap * sizeof(*r->voff));
-	}
-	r->f[r->nf].roff = roff;
-	r->f[r->nf].rlen = rlen;
-	r->f[r->nf].vlen = vlen;
+	struct rec_field *f;
+
+	if (r->nf == r->fcap)
+		more_fields(r);
+	f = &r->f[r->nf];
+	f->roff = roff;
+	f->rlen = rlen;
+	f->vlen = vlen;
+	f->v = vo & INVAL ? r->val + (vo & ~INVAL) : r->raw + vo;
 	r->voff[r->nf] = vo;
 	r->nf++;
 }
 
-/* Pointers are set only now: raw and val may move while a record grows. */
+/* The pointers again, when raw or val moved while the record grew. */
 static void
 finish_fields(struct rec_reader *r)
 {
 	size_t i;
 
+	if (!r->moved)
+		return;
 	for (i = 0; i < r->nf; i++) {
 		if (r->voff[i] & INVAL)
 			r->f[i].v = r->val + (r->voff[i] & ~INVAL);
@@ -168,6 +187,7 @@ rec_read(struct rec_reader *r)
 {
 	r->rawlen = r->vallen = r->nf = 0;
 	r->err = NULL;
+	r->moved = 0;
 	if (!r->started) {
 		r->started = 1;
 		while (r->ilen - r->ipos < 3 && !r->ieof && fill(r) > 0)
@@ -350,12 +370,17 @@ rec_writer_free(struct rec_writer *w)
 }
 
 static void
+wgrow(struct rec_writer *w, size_t n)
+{
+	w->cap = grow(w->cap, w->len + n, OBUFSZ);
+	w->b = xrealloc(w->b, w->cap);
+}
+
+static inline void
 wreserve(struct rec_writer *w, size_t n)
 {
-	if (w->len + n > w->cap) {
-		w->cap = grow(w->cap, w->len + n, OBUFSZ);
-		w->b = xrealloc(w->b, w->cap);
-	}
+	if (w->len + n > w->cap)
+		wgrow(w, n);
 }
 
 void
@@ -400,10 +425,13 @@ rec_put_field(struct rec_writer *w, const char *s, size_t n)
 		}
 		return;
 	}
+	/* '"', '\n', '\r' are below '#' (and the delimiter may be too) */
 	for (i = 0; i < n; i++)
-		if (s[i] == w->delim || s[i] == '"' || s[i] == '\n' ||
-		    s[i] == '\r')
-			break;
+		if ((unsigned char)s[i] <= '"' || s[i] == w->delim) {
+			if (s[i] == w->delim || s[i] == '"' || s[i] == '\n' ||
+			    s[i] == '\r')
+				break;
+		}
 	/* a leading '#' would read back as a comment line */
 	if (i == n && !(n > 0 && s[0] == '#')) {
 		rec_put(w, s, n);
@@ -418,14 +446,31 @@ rec_put_field(struct rec_writer *w, const char *s, size_t n)
 	rec_putc(w, '"');
 }
 
+/* x at p (NUM_BUFSZ bytes free there); returns its length */
+static size_t
+put_num(const struct rec_writer *w, char *p, double x)
+{
+	if (w->prec > 0)
+		return (size_t)num_format_prec(x, w->prec, p);
+	return (size_t)num_format(x, p);
+}
+
 void
 rec_put_num(struct rec_writer *w, double x)
 {
 	wreserve(w, NUM_BUFSZ);
-	if (w->prec > 0)
-		w->len += (size_t)num_format_prec(x, w->prec, w->b + w->len);
-	else
-		w->len += (size_t)num_format(x, w->b + w->len);
+	w->len += put_num(w, w->b + w->len, x);
+}
+
+void
+rec_sep_num(struct rec_writer *w, double x)
+{
+	char *p;
+
+	wreserve(w, 1 + NUM_BUFSZ);
+	p = w->b + w->len;
+	*p = w->fmt == REC_TSV ? '\t' : w->delim;
+	w->len += 1 + put_num(w, p + 1, x);
 }
 
 /* The current record's fields: its raw bytes, or re-encoded. */

@@ -31,7 +31,8 @@
  * they are, rec_put_field one field quoted or escaped as the format
  * needs (CSV quotes only when needed), rec_put_num a number (the shortest
  * form that reads back the same double, or prec significant digits),
- * rec_sep and rec_eol the delimiter and an LF.  rec_flush writes the
+ * rec_sep and rec_eol the delimiter and an LF, rec_sep_num the delimiter
+ * and a number.  rec_flush writes the
  * buffer out (so does a full buffer); on a write error it calls
  * rec_write_failed when that is set (erk.c's, which does not return),
  * else returns -1.  The writer owns its buffer; what it is given is
@@ -77,6 +78,7 @@ struct rec_reader {
 	long line;		/* physical line where the record starts */
 	long nextline;
 	const char *err;	/* what was wrong with a REC_ERROR record */
+	int moved;		/* raw or val moved while splitting */
 };
 
 struct rec_writer {
@@ -100,6 +102,7 @@ void	rec_putc(struct rec_writer *, char);
 void	rec_put_field(struct rec_writer *, const char *, size_t);
 void	rec_put_num(struct rec_writer *, double);
 void	rec_sep(struct rec_writer *);
+void	rec_sep_num(struct rec_writer *, double);
 void	rec_eol(struct rec_writer *);
 void	rec_write_fields(struct rec_writer *, const struct rec_reader *,
 	    int same_fmt);
