@@ -589,6 +589,7 @@ parse_param(const struct rec_reader *r, const struct erk_param *p, double *x,
 double
 erk_get(struct erk *e, struct erk_param *p)
 {
+	const struct rec_field *f;
 	char msg[160];
 	double x;
 
@@ -596,6 +597,15 @@ erk_get(struct erk *e, struct erk_param *p)
 		return NAN;
 	if (p->col < 0)
 		return p->value;
+	/* the common case, a good number, without parse_param's frame */
+	f = &e->impl.cr->f[p->col];
+	if (num_parse(f->v, f->vlen, &x) == NUM_OK) {
+		x *= p->scale;
+		if ((isfinite(x) || (p->flags & PAR_NONFINITE)) &&
+		    (x > 0 || !(p->flags & PAR_POSITIVE)) &&
+		    (x >= 0 || !(p->flags & PAR_NONNEG)))
+			return x;
+	}
 	if (parse_param(e->impl.cr, p, &x, msg, sizeof(msg)) != 0) {
 		erk_fail(e, p, "%s", msg);
 		return NAN;
