@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <float.h>
 #include <math.h>
+#include <regex.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,7 +17,7 @@
 
 #define NRANDOM		1000000
 #define NLAB		1000000
-#define NORACLE		150000
+#define NORACLE		200000
 #define NSTRTOD		1000000
 #define NPREC		300000
 #define MAXSHOW		10	/* failures printed per group */
@@ -58,14 +59,18 @@ static void	 test_ryu_cases(void);
 static void	 test_roundtrip(void);
 static void	 test_short_decimals(void);
 static void	 test_integers(void);
-static int	 oracle(double, char *, int *);
+static int	 reads_back(double, int, char *, size_t);
+static int	 oracle(double, int, char *, size_t);
+static int	 printf_shortest(double, int, char *, size_t);
+static double	 format_value(struct rng *, long);
 static void	 test_oracle(void);
 static void	 test_prec_cases(void);
 static void	 test_prec(void);
 static void	 test_parse_cases(void);
 static void	 test_parse_long(void);
-static void	 random_decimal(struct rng *, char *);
+static void	 random_decimal(struct rng *, char *, int);
 static void	 test_parse_random(void);
+static void	 test_parse_mutants(void);
 static void	 test_parse_midpoints(void);
 
 /* splitmix64: fixed seed, reproducible */
@@ -487,64 +492,159 @@ test_integers(void)
 	CHECK_MSG(bad == 0, "%ld integers differ from %%.0f", bad);
 }
 
-/*
- * Shortest by brute force: the smallest precision whose correctly
- * rounded %e reads back.  Returns the digit count.
- */
+/* %.*e of x with p digits into buf; does it read back to x? */
 static int
-oracle(double x, char *digs, int *xe)
+reads_back(double x, int p, char *buf, size_t size)
 {
-	char buf[64];
-	int p;
-
-	for (p = 1; p <= 17; p++) {
-		snprintf(buf, sizeof(buf), "%.*e", p - 1, x);
-		if (same(strtod(buf, NULL), x))
-			break;
-	}
-	return sci_digits(buf, digs, xe);
+	snprintf(buf, size, "%.*e", p - 1, x);
+	return same(strtod(buf, NULL), x);
 }
 
+/*
+ * The shortest decimal that reads back, by printf and strtod alone: the
+ * smallest p whose correctly rounded %.*e (left in buf) gives back x.
+ * Away from powers of two the rounding interval is symmetric, so the
+ * nearer decimal of p + 1 digits reads back whenever that of p digits
+ * does: there a guess g is the answer when g reads back and g - 1 does
+ * not (two conversions); otherwise, or at a power of two, every p from 1
+ * is tried.
+ */
+static int
+oracle(double x, int g, char *buf, size_t size)
+{
+	char tmp[64];
+	int p;
+
+	if ((bits_of(x) & ((UINT64_C(1) << 52) - 1)) != 0 && g >= 1 &&
+	    g <= 17 && reads_back(x, g, buf, size) &&
+	    (g == 1 || !reads_back(x, g - 1, tmp, sizeof(tmp))))
+		return g;
+	for (p = 1; p < 17; p++)
+		if (reads_back(x, p, buf, size))
+			return p;
+	reads_back(x, 17, buf, size);
+	return 17;
+}
+
+/*
+ * What num_format must print for x, from printf alone: the shortest %.*e
+ * that reads back (p digits, exponent X), laid out as num.h says: %.*g
+ * with p digits where that is fixed (-4 <= X < p) or scientific (X < -4,
+ * X >= 17); for p <= X < 17 (fixed there, scientific for %g) printf's
+ * digits followed by zeros.  Returns p.
+ */
+static int
+printf_shortest(double x, int guess, char *want, size_t size)
+{
+	char e[64], *q = e, *o = want;
+	int p, xe;
+
+	p = oracle(x, guess, e, sizeof(e));
+	xe = atoi(strchr(e, 'e') + 1);
+	if (xe < p || xe >= 17) {
+		snprintf(want, size, "%.*g", p, x);
+		return p;
+	}
+	for (; *q != 'e'; q++)		/* sign and digits, no point */
+		if (*q != '.')
+			*o++ = *q;
+	for (; xe >= p; xe--)
+		*o++ = '0';
+	*o = '\0';
+	return p;
+}
+
+/* a test value of family k (of 8): the hard places of the format */
+static double
+format_value(struct rng *r, long i)
+{
+	char s[32];
+	uint64_t b = next(r);
+	double x;
+	int k;
+
+	switch (i % 8) {
+	case 0:		/* random bits: every exponent and mantissa */
+	case 1:
+		x = d_of(b);
+		break;
+	case 2:		/* each exponent field in turn, random mantissa */
+		x = d_of((uint64_t)(i / 8 % 2047) << 52 |
+		    (b & ((UINT64_C(1) << 52) - 1)));
+		break;
+	case 3:		/* subnormals, from the largest to the tiniest */
+		x = d_of(b >> (12 + below(r, 52)));
+		break;
+	case 4:		/* powers of ten and their neighbours */
+		k = below(r, 632) - 323;
+		snprintf(s, sizeof(s), "1e%d", k);
+		x = strtod(s, NULL);
+		for (k = below(r, 7) - 3; k > 0; k--)
+			x = nextafter(x, INFINITY);
+		for (; k < 0; k++)
+			x = nextafter(x, 0);
+		break;
+	case 5:		/* powers of two, where the interval is lopsided */
+		x = d_of(b & ~((UINT64_C(1) << 52) - 1));
+		break;
+	case 6:		/* short decimals, as data are */
+		snprintf(s, sizeof(s), "%de%d", below(r, 10000000),
+		    below(r, 50) - 25);
+		x = strtod(s, NULL);
+		break;
+	default:
+		x = lab_value(r);
+		break;
+	}
+	if (below(r, 2))
+		x = -x;
+	return x;
+}
+
+/*
+ * num_format == the shortest %.*g that reads back, in num.h's layout,
+ * byte for byte, with printf and strtod as the only oracle.
+ */
 static void
 test_oracle(void)
 {
 	struct rng r = { 3 };
-	char buf[NUM_BUFSZ], od[32], nd[32];
+	char buf[NUM_BUFSZ], want[64], nd[32];
 	long i, n = 0, shorter = 0, shorter_off = 0, mismatch = 0;
-	int on, nn, ox, nx;
+	int len, nn, p, nx;
 	double x;
 
 	for (i = 0; i < NORACLE; i++) {
-		x = i % 3 == 2 ? lab_value(&r) : d_of(next(&r));
+		x = format_value(&r, i);
 		if (isnan(x) || isinf(x) || x == 0)
 			continue;
-		/* powers of two, where Ryu may beat %e, get extra weight */
-		if (i % 10 == 0)
-			x = d_of(bits_of(x) & ~((UINT64_C(1) << 52) - 1));
 		n++;
-		num_format(x, buf);
+		len = num_format(x, buf);
 		nn = sci_digits(buf, nd, &nx);
-		on = oracle(x, od, &ox);
-		if (nn < on) {
+		p = printf_shortest(x, nn, want, sizeof(want));
+		if (nn < p) {
 			/* legitimate only where the gap below is halved */
 			shorter++;
-			if ((bits_of(x) & ((UINT64_C(1) << 52) - 1)) != 0) {
+			if ((bits_of(x) & ((UINT64_C(1) << 52) - 1)) != 0 ||
+			    !same(strtod(buf, NULL), x)) {
 				if (shorter_off++ < MAXSHOW)
 					fprintf(stderr, "    shorter off a "
 					    "power of 2: %a %s\n", x, buf);
 			}
-		} else if (nn > on || strcmp(nd, od) != 0 || nx != ox) {
+		} else if (strcmp(buf, want) != 0 ||
+		    len != (int)strlen(buf)) {
 			if (mismatch++ < MAXSHOW)
-				fprintf(stderr, "    %a: ours %s, oracle "
-				    "%s e%d\n", x, buf, od, ox);
+				fprintf(stderr, "    %a: ours %s, printf %s\n",
+				    x, buf, want);
 		}
 	}
-	CHECK_MSG(mismatch == 0, "%ld differ from the oracle", mismatch);
+	CHECK_MSG(mismatch == 0, "%ld differ from printf", mismatch);
 	CHECK_MSG(shorter_off == 0, "%ld shorter away from powers of 2",
 	    shorter_off);
-	printf("oracle: %ld compared, %ld shorter than %%e (all at powers of "
-	    "2: %s), %ld mismatches\n", n, shorter,
-	    shorter_off == 0 ? "yes" : "NO", mismatch);
+	printf("oracle: %ld compared byte for byte with the shortest %%.*g "
+	    "that reads back, %ld shorter (all at powers of 2: %s), %ld "
+	    "mismatches\n", n, shorter, shorter_off == 0 ? "yes" : "NO",
+	    mismatch);
 }
 
 static void
@@ -872,9 +972,9 @@ test_parse_long(void)
 	free(s);
 }
 
-/* a well-formed decimal of 1..25 digits, exponent -350..350 */
+/* a well-formed decimal of 1..maxd digits, exponent -350..350 */
 static void
-random_decimal(struct rng *r, char *s)
+random_decimal(struct rng *r, char *s, int maxd)
 {
 	int nd, point, i, k;
 
@@ -887,7 +987,7 @@ random_decimal(struct rng *r, char *s)
 			*s++ = '+';
 		break;
 	}
-	nd = 1 + below(r, 25);
+	nd = 1 + below(r, maxd);
 	point = below(r, 3) == 0 ? -1 : below(r, nd + 1);
 	for (i = 0; i < nd; i++) {
 		if (i == point)
@@ -913,21 +1013,32 @@ random_decimal(struct rng *r, char *s)
 	*s = '\0';
 }
 
-/* num_parse == strtod on random well-formed strings */
+/*
+ * num_parse == strtod on random well-formed strings: 1..25 digits, then
+ * 1..60 (runs of eight digits that start anywhere, the point inside or
+ * next to them), then data-like ones (%.6g and the like).
+ */
 static void
 test_parse_random(void)
 {
 	struct rng r = { 6 };
-	char s[80];
-	long i, bad = 0;
+	char s[120];
+	long i, n = 0, bad = 0;
 	double got, ref;
 	int rc, range;
 	size_t len;
 
-	for (i = 0; i < NSTRTOD; i++) {
-		random_decimal(&r, s);
+	for (i = 0; i < NSTRTOD + 400000; i++) {
+		if (i < NSTRTOD)
+			random_decimal(&r, s, 25);
+		else if (i < NSTRTOD + 200000)
+			random_decimal(&r, s, 60);
+		else
+			snprintf(s, sizeof(s), "%.*g", 1 + below(&r, 17),
+			    lab_value(&r));
 		len = strlen(s);
-		rc = num_parse(s, len, &got);
+		n++;
+		rc = parse_exact(s, len, &got);
 		errno = 0;
 		ref = strtod(s, NULL);
 		range = errno == ERANGE && isinf(ref);
@@ -937,10 +1048,60 @@ test_parse_random(void)
 				    "strtod %a\n", s, got, rc, ref);
 		}
 	}
-	CHECK_MSG(bad == 0, "%ld of %d random strings differ from strtod",
-	    bad, NSTRTOD);
-	printf("parse: %d random decimal strings vs strtod, %ld bad\n",
-	    NSTRTOD, bad);
+	CHECK_MSG(bad == 0, "%ld of %ld random strings differ from strtod",
+	    bad, n);
+	printf("parse: %ld random decimal strings vs strtod, %ld bad\n", n,
+	    bad);
+}
+
+/*
+ * Well-formed strings with one or two bytes changed (a digit, a point, a
+ * sign, 'e', a letter, a space, a control or high byte): the grammar of
+ * num.h, as a POSIX regular expression, says whether each is a number;
+ * if so it must be strtod's, else NUM_BAD.
+ */
+static void
+test_parse_mutants(void)
+{
+	static const char subst[] = "0123456789.+-eEx /:\x01\x7f\x80\xff";
+	struct rng r = { 9 };
+	regex_t re;
+	char s[120];
+	long i, n = 0, good = 0, bad = 0;
+	double got, ref;
+	int rc, range, k, want;
+	size_t len;
+
+	if (regcomp(&re, "^[+-]?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)"
+	    "([eE][+-]?[0-9]+)?$", REG_EXTENDED | REG_NOSUB) != 0) {
+		CHECK(!"regcomp");
+		return;
+	}
+	for (i = 0; i < 300000; i++) {
+		random_decimal(&r, s, 30);
+		len = strlen(s);
+		for (k = 1 + below(&r, 2); k > 0; k--)
+			s[below(&r, (int)len)] = subst[below(&r,
+			    (int)sizeof(subst) - 1)];
+		n++;
+		rc = parse_exact(s, len, &got);
+		if (regexec(&re, s, 0, NULL, 0) == 0) {
+			good++;
+			errno = 0;
+			ref = strtod(s, NULL);
+			range = errno == ERANGE && isinf(ref);
+			want = range ? NUM_RANGE : NUM_OK;
+			rc = rc == want && same(got, ref) ? rc : -1;
+		} else
+			want = NUM_BAD;
+		if (rc != want && bad++ < MAXSHOW)
+			fprintf(stderr, "    mutant \"%s\": %d, want %d\n", s,
+			    rc, want);
+	}
+	regfree(&re);
+	CHECK_MSG(bad == 0, "%ld of %ld mutated strings misjudged", bad, n);
+	printf("parse: %ld mutated strings (%ld still numbers) vs the "
+	    "grammar and strtod, %ld bad\n", n, good, bad);
 }
 
 /*
@@ -1018,6 +1179,7 @@ main(int argc, char *argv[])
 	test_parse_cases();
 	test_parse_long();
 	test_parse_random();
+	test_parse_mutants();
 	test_parse_midpoints();
 	return check_report(argv[0]);
 }
