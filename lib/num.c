@@ -892,36 +892,35 @@ int
 num_parse(const char *s, size_t len, double *out)
 {
 	struct digits ds;
-	const char *p = s, *end = s + len;
+	const char *p = s, *end = s + len, *ip, *fp = NULL;
 	uint64_t w = 0;
-	int eneg = 0;
+	size_t ni, nf = 0;
+	int64_t ex = 0, q;
+	int neg = 0, eneg = 0;
 	double x;
 
+	/* in locals: ds is filled only for the slower paths */
 	if (len == 0)
 		return NUM_EMPTY;
-	ds.neg = 0;
 	if (*p == '+' || *p == '-') {
-		ds.neg = *p == '-';
+		neg = *p == '-';
 		p++;
 	}
 	if (p == end)
 		return NUM_BAD;
 	if (!is_digit(*p) && *p != '.')
-		return parse_special(p, end, ds.neg, out);
+		return parse_special(p, end, neg, out);
 	/* w wraps for more than 19 digits; convert_long starts over then */
-	ds.ip = p;
+	ip = p;
 	p = scan_digits(p, end, &w);
-	ds.ni = (size_t)(p - ds.ip);
-	ds.fp = NULL;
-	ds.nf = 0;
+	ni = (size_t)(p - ip);
 	if (p < end && *p == '.') {
-		ds.fp = ++p;
+		fp = ++p;
 		p = scan_digits(p, end, &w);
-		ds.nf = (size_t)(p - ds.fp);
+		nf = (size_t)(p - fp);
 	}
-	if (ds.ni + ds.nf == 0)
+	if (ni + nf == 0)
 		return NUM_BAD;
-	ds.ex = 0;
 	if (p < end && (*p == 'e' || *p == 'E')) {
 		p++;
 		if (p < end && (*p == '+' || *p == '-')) {
@@ -931,28 +930,32 @@ num_parse(const char *s, size_t len, double *out)
 		if (p == end || !is_digit(*p))
 			return NUM_BAD;
 		for (; p < end && is_digit(*p); p++)
-			if (ds.ex < EXP_CAP)
-				ds.ex = ds.ex * 10 + (*p - '0');
+			if (ex < EXP_CAP)
+				ex = ex * 10 + (*p - '0');
 		if (eneg)
-			ds.ex = -ds.ex;
+			ex = -ex;
 	}
 	if (p != end)
 		return NUM_BAD;
-	if (ds.ni + ds.nf > 19)
-		return convert_long(&ds, out);
+	q = ex - (int64_t)nf;
 #if FLT_EVAL_METHOD == 0
 	/* convert's first exit, for the common short decimal */
-	if (w <= UINT64_C(1) << 53 && ds.ex - (int64_t)ds.nf >= -22 &&
-	    ds.ex - (int64_t)ds.nf <= 22) {
+	if (ni + nf <= 19 && w <= UINT64_C(1) << 53 && q >= -22 && q <= 22) {
 		x = (double)w;
-		x = ds.ex < (int64_t)ds.nf ?
-		    x / pow10_dbl[(int64_t)ds.nf - ds.ex] :
-		    x * pow10_dbl[ds.ex - (int64_t)ds.nf];
-		*out = ds.neg ? -x : x;
+		x = q < 0 ? x / pow10_dbl[-q] : x * pow10_dbl[q];
+		*out = neg ? -x : x;
 		return NUM_OK;
 	}
 #else
 	(void)x;
 #endif
-	return convert(&ds, w, ds.ex - (int64_t)ds.nf, 0, out);
+	ds.ip = ip;
+	ds.fp = fp;
+	ds.ni = ni;
+	ds.nf = nf;
+	ds.ex = ex;
+	ds.neg = neg;
+	if (ni + nf > 19)
+		return convert_long(&ds, out);
+	return convert(&ds, w, q, 0, out);
 }
