@@ -256,6 +256,16 @@ erk_columns(struct erk *e, const char *const *outnames, size_t nout)
 			}
 		}
 	}
+	/* for the record loop: the results that go out, in order */
+	e->impl.olist = xmalloc((e->impl.nout + 1) * sizeof(*e->impl.olist));
+	e->impl.nlist = 0;
+	e->impl.anyrepl = 0;
+	for (i = 0; i < e->impl.nout; i++) {
+		if (e->impl.onames[i] != NULL)
+			e->impl.olist[e->impl.nlist++] = i;
+		if (e->impl.orepl[i] >= 0)
+			e->impl.anyrepl = 1;
+	}
 	write_header(e);
 	e->impl.opened = 1;
 }
@@ -760,16 +770,15 @@ static void
 write_record(struct erk *e, int asis)
 {
 	const struct rec_reader *r = e->impl.cr;
-	size_t i;
-	int same = same_format(e), plain = !asis;
+	const struct erk_cell *c;
+	size_t i, k;
+	int same = same_format(e), plain = !asis && !e->impl.anyrepl;
 
 	if (e->impl.failed)
 		for (i = 0; i < e->impl.nout; i++)
 			e->impl.cells[i].kind = CELL_EMPTY;
 	if (e->impl.keep_going)
 		erk_str(e, e->impl.nout - 1, e->impl.failed ? e->impl.msg : "ok");
-	for (i = 0; i < e->impl.nout && plain; i++)
-		plain = e->impl.orepl[i] < 0;
 	if (e->nopass) {	/* rows went out by erk_row; a bad one now */
 		if (e->impl.failed)
 			erk_row(e);
@@ -793,14 +802,16 @@ write_record(struct erk *e, int asis)
 				    r->f[i].vlen);
 		}
 	}
-	for (i = 0; i < e->impl.nout; i++) {
-		if ((!asis && e->impl.orepl[i] >= 0) || e->impl.onames[i] == NULL)
+	for (k = 0; k < e->impl.nlist; k++) {
+		i = e->impl.olist[k];
+		if (!asis && e->impl.orepl[i] >= 0)
 			continue;
-		if (e->impl.cells[i].kind == CELL_NUM)
-			rec_sep_num(&e->impl.out, e->impl.cells[i].x);
+		c = &e->impl.cells[i];
+		if (c->kind == CELL_NUM)
+			rec_sep_num(&e->impl.out, c->x);
 		else {
 			rec_sep(&e->impl.out);
-			put_cell(e, &e->impl.cells[i]);
+			put_cell(e, c);
 		}
 	}
 	rec_eol(&e->impl.out);
@@ -852,13 +863,13 @@ erk_blank(struct erk *e)
 static void
 check_results(struct erk *e)
 {
-	size_t i;
+	size_t i, k;
 	double x;
 
-	for (i = 0; i < e->impl.nout; i++) {
+	for (k = 0; k < e->impl.nlist; k++) {
+		i = e->impl.olist[k];
 		x = e->impl.cells[i].x;
-		if (e->impl.cells[i].kind != CELL_NUM || e->impl.onames[i] == NULL ||
-		    isfinite(x))
+		if (e->impl.cells[i].kind != CELL_NUM || isfinite(x))
 			continue;
 		if (isnan(x))
 			erk_fail(e, NULL, "result %s not defined (nan)",
@@ -920,6 +931,7 @@ erk_close(struct erk *e)
 	free(e->impl.cells);
 	free(e->impl.orepl);
 	free(e->impl.irepl);
+	free(e->impl.olist);
 	free(e->impl.maps);
 	free(e->impl.units);
 	current = NULL;

@@ -43,6 +43,9 @@ struct erk_impl {
 	size_t nout;
 	int *orepl;		/* input column a result replaces, or -1 */
 	int *irepl;		/* per input column: result replacing it, or -1 */
+	size_t *olist;		/* the results written (a name), in order */
+	size_t nlist;
+	int anyrepl;		/* some result replaces an input column */
 	struct erk_cell *cells;
 	int opened;		/* header seen (and written) */
 	int held;		/* kind of a record read ahead, or 0 */
