@@ -410,8 +410,9 @@ rec_sep(struct rec_writer *w)
 void
 rec_put_field(struct rec_writer *w, const char *s, size_t n)
 {
+	const char delim = w->delim;
 	size_t i;
-	char c;
+	char c, *p;
 
 	if (w->fmt == REC_TSV) {
 		for (i = 0; i < n; i++) {
@@ -425,16 +426,22 @@ rec_put_field(struct rec_writer *w, const char *s, size_t n)
 		}
 		return;
 	}
-	/* '"', '\n', '\r' are below '#' (and the delimiter may be too) */
-	for (i = 0; i < n; i++)
-		if ((unsigned char)s[i] <= '"' || s[i] == w->delim) {
-			if (s[i] == w->delim || s[i] == '"' || s[i] == '\n' ||
-			    s[i] == '\r')
-				break;
-		}
-	/* a leading '#' would read back as a comment line */
+	/*
+	 * Copied as it is while it needs no quotes ('"', '\n', '\r' are below
+	 * '#'; the delimiter may be too); a leading '#' would read back as a
+	 * comment line.  Otherwise the bytes past w->len are written over.
+	 */
+	wreserve(w, n);
+	p = w->b + w->len;
+	for (i = 0; i < n; i++) {
+		c = s[i];
+		if (((unsigned char)c <= '"' || c == delim) && (c == delim ||
+		    c == '"' || c == '\n' || c == '\r'))
+			break;
+		p[i] = c;
+	}
 	if (i == n && !(n > 0 && s[0] == '#')) {
-		rec_put(w, s, n);
+		w->len += n;
 		return;
 	}
 	rec_putc(w, '"');
