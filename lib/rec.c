@@ -18,10 +18,12 @@
 #define IBUFSZ	(64 * 1024)
 #define OBUFSZ	(128 * 1024)
 #define INVAL	((size_t)1 << (sizeof(size_t) * 8 - 1))
+#define RAWPAD	8
 
 static size_t	fill(struct rec_reader *);
 static int	read_line(struct rec_reader *);
 static void	raw_append(struct rec_reader *, const char *, size_t);
+static size_t	find_delim(const char *, size_t, size_t, char);
 static size_t	val_append(struct rec_reader *, const char *, size_t);
 static void	more_fields(struct rec_reader *);
 static void	add_field(struct rec_reader *, size_t, size_t, size_t, size_t);
@@ -109,16 +111,49 @@ read_line(struct rec_reader *r)
 	}
 }
 
+/* raw keeps RAWPAD zero bytes after rawlen, for find_delim's loads */
 static void
 raw_append(struct rec_reader *r, const char *s, size_t n)
 {
-	if (r->rawlen + n + 1 > r->rawcap) {
-		r->rawcap = grow(r->rawcap, r->rawlen + n + 1, 256);
+	if (r->rawlen + n + RAWPAD > r->rawcap) {
+		r->rawcap = grow(r->rawcap, r->rawlen + n + RAWPAD, 256);
 		r->raw = xrealloc(r->raw, r->rawcap);
 		r->moved = 1;
 	}
 	memcpy(r->raw + r->rawlen, s, n);
 	r->rawlen += n;
+	memset(r->raw + r->rawlen, 0, RAWPAD);
+}
+
+/*
+ * The first delim in raw[i..end), or end.  Eight bytes at a time (SWAR:
+ * a byte equal to delim becomes zero, and the lowest zero byte is found
+ * exactly); the loads stay within the RAWPAD bytes after rawlen >= end.
+ */
+static inline size_t
+find_delim(const char *raw, size_t i, size_t end, char delim)
+{
+#if (defined(__GNUC__) || defined(__clang__)) && \
+    defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	const uint64_t ones = UINT64_C(0x0101010101010101);
+	const uint64_t d = ones * (unsigned char)delim;
+	uint64_t v, x;
+
+	for (; i < end; i += 8) {
+		memcpy(&v, raw + i, 8);
+		x = v ^ d;
+		x = (x - ones) & ~x & ones << 7;
+		if (x != 0) {
+			i += (size_t)__builtin_ctzll(x) / 8;
+			return i < end ? i : end;
+		}
+	}
+	return end;
+#else
+	const char *q = memchr(raw + i, delim, end - i);
+
+	return q ? (size_t)(q - raw) : end;
+#endif
 }
 
 /* Append decoded bytes; returns the offset where they start. */
@@ -279,8 +314,7 @@ split_csv(struct rec_reader *r)
 				return REC_ERROR;
 			}
 		} else {
-			q = memchr(r->raw + i, delim, end - i);
-			j = q ? (size_t)(q - r->raw) : end;
+			j = find_delim(r->raw, i, end, delim);
 			vo = i;
 			vlen = j - i;
 			i = j;
