@@ -949,12 +949,8 @@ num_parse(const char *s, size_t len, double *out)
 #else
 	(void)x;
 #endif
-	ds.ip = ip;
-	ds.fp = fp;
-	ds.ni = ni;
-	ds.nf = nf;
-	ds.ex = ex;
-	ds.neg = neg;
+	ds = (struct digits){ .ip = ip, .fp = fp, .ni = ni, .nf = nf,
+	    .ex = ex, .neg = neg };
 	if (ni + nf > 19)
 		return convert_long(&ds, out);
 	return convert(&ds, w, q, 0, out);
