@@ -31,6 +31,7 @@ int	num_parse(const char *s, size_t len, double *out);
  * 10^X the shortest digits, fixed notation when -4 <= X < 17 ("0.001",
  * "123.456", "10000000000000000"), otherwise scientific like %g ("1e-05",
  * "1.2345678901234568e+17").  NaN -> "nan", "inf", "-inf", "0", "-0".
+ * Bytes of buf after the NUL (within NUM_BUFSZ) may be written over.
  */
 int	num_format(double x, char *buf);
 /* num_format into buf, returning buf: for messages, "%s" of num_str */
