@@ -65,7 +65,8 @@ static int	 fields(double, uint64_t *, uint32_t *);
 static struct decimal shortest(uint64_t, uint32_t);
 static int	 declen(uint64_t);
 static void	 put_digits(char *, uint64_t, int);
-static void	 put8(char *, uint32_t);
+static uint64_t	 digits8(uint32_t);
+static void	 store8(char *, uint64_t);
 static int	 layout(char *, int, uint64_t, int, int, int);
 static int	 special(char *, int, uint64_t);
 static int	 parse_special(const char *, const char *, int, double *);
@@ -77,6 +78,8 @@ static int	 convert(const struct digits *, uint64_t, int64_t, int,
 static int	 convert_long(const struct digits *, double *);
 static int	 slow_convert(const struct digits *, double *);
 static int	 is_digit(char);
+static int64_t	 digits8_value(const char *);
+static const char *scan_digits(const char *, const char *, uint64_t *);
 static double	 bits2d(uint64_t);
 
 static const char digits2[201] =
@@ -155,9 +158,12 @@ static uint64_t
 mulshift64(uint64_t m, const uint64_t *mul, int32_t j)
 {
 	u128 b0 = (u128)m * mul[0];
-	u128 b2 = (u128)m * mul[1];
+	u128 s = (b0 >> 64) + (u128)m * mul[1];
+	uint32_t sh = (uint32_t)j - 64;
 
-	return (uint64_t)(((b0 >> 64) + b2) >> (j - 64));
+	/* 54 <= sh <= 61 for every exponent (tests/unit/test_num.c), so a
+	   64-bit funnel shift: cheaper than a general 128-bit one */
+	return (uint64_t)s >> sh | (uint64_t)(s >> 64) << (64 - sh);
 }
 
 /* divide the bounds by p; was the removed part of vr at least half? */
@@ -291,20 +297,31 @@ d2d(uint64_t mant, uint32_t ex)
 		/*
 		 * Common case: only the highest removed digit decides the
 		 * rounding, and since "the interval holds a number with k
-		 * fewer digits" is monotone in k, the digits can go in
-		 * chunks of 8, 4, 2, 1 (short outputs are typical of data).
+		 * fewer digits" is monotone in k, any search for the largest
+		 * such k will do.  Computed values lose 1 to 3 digits (tried
+		 * first: 2, then 1); short outputs (data) lose many, which go
+		 * in chunks of 8, 4, 2 once 4 are seen to go.
 		 */
-		while (vp / 100000000 > vm / 100000000) {
-			roundup = drop(&vr, &vp, &vm, 100000000);
-			removed += 8;
-		}
-		if (vp / 10000 > vm / 10000) {
-			roundup = drop(&vr, &vp, &vm, 10000);
-			removed += 4;
-		}
 		if (vp / 100 > vm / 100) {
 			roundup = drop(&vr, &vp, &vm, 100);
 			removed += 2;
+			if (vp / 100 > vm / 100) {
+				roundup = drop(&vr, &vp, &vm, 100);
+				removed += 2;
+				while (vp / 100000000 > vm / 100000000) {
+					roundup = drop(&vr, &vp, &vm,
+					    100000000);
+					removed += 8;
+				}
+				if (vp / 10000 > vm / 10000) {
+					roundup = drop(&vr, &vp, &vm, 10000);
+					removed += 4;
+				}
+				if (vp / 100 > vm / 100) {
+					roundup = drop(&vr, &vp, &vm, 100);
+					removed += 2;
+				}
+			}
 		}
 		if (vp / 10 > vm / 10) {
 			roundup = drop(&vr, &vp, &vm, 10);
@@ -355,55 +372,75 @@ declen(uint64_t v)
 	return t + 1 - (v < pow10_u64[t]);
 }
 
-/* exactly 8 digits of v < 10^8, leading zeros included */
-static void
-put8(char *d, uint32_t v)
+/*
+ * The 8 digits of v < 10^8, leading zeros included, as ASCII bytes in a
+ * 64-bit word whose lowest byte is the first digit: four 2-digit lanes
+ * (SWAR), each divided by 10 and 100 with multiplications exact for
+ * lanes below 10^4 (10486 / 2^20) and 100 (103 / 2^10).
+ */
+static inline uint64_t
+digits8(uint32_t v)
 {
-	uint32_t hi = v / 10000, lo = v % 10000;
+	uint64_t hi = v / 10000, x, t, h;
 
-	memcpy(d, digits2 + 2 * (hi / 100), 2);
-	memcpy(d + 2, digits2 + 2 * (hi % 100), 2);
-	memcpy(d + 4, digits2 + 2 * (lo / 100), 2);
-	memcpy(d + 6, digits2 + 2 * (lo % 100), 2);
+	x = hi | (uint64_t)(v - hi * 10000) << 32;
+	t = (x * 10486 >> 20) & (UINT64_C(0x7f) << 32 | 0x7f);
+	h = (x - 100 * t) << 16 | t;
+	t = (h * 103 >> 10) & UINT64_C(0x000f000f000f000f);
+	return ((h - 10 * t) << 8 | t) + UINT64_C(0x3030303030303030);
 }
 
-/* the n digits of v (10^(n-1) <= v < 10^n, n <= 17) into d[0..n) */
+/* the 8 bytes of w at d, lowest first (one store on little-endian) */
+static inline void
+store8(char *d, uint64_t w)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	memcpy(d, &w, 8);
+#else
+	d[0] = (char)w;
+	d[1] = (char)(w >> 8);
+	d[2] = (char)(w >> 16);
+	d[3] = (char)(w >> 24);
+	d[4] = (char)(w >> 32);
+	d[5] = (char)(w >> 40);
+	d[6] = (char)(w >> 48);
+	d[7] = (char)(w >> 56);
+#endif
+}
+
+/*
+ * The n digits of v (v < 10^n, n <= 17, leading zeros written) into
+ * d[0..n); for n < 8 the bytes d[n..8) are overwritten too (with NULs).
+ */
 static void
 put_digits(char *d, uint64_t v, int n)
 {
-	char *p = d + n;
-	uint32_t v32, r;
+	uint64_t hi, top;
 
-	if (v >> 32 != 0) {
-		/* v < 10^17, so one 8-digit chunk leaves v < 2^32 */
-		uint64_t hi = v / 100000000;
-
-		p -= 8;
-		put8(p, (uint32_t)(v - hi * 100000000));
-		v = hi;
+	if (n <= 8) {
+		store8(d, digits8((uint32_t)v) >> 8 * (8 - n));
+		return;
 	}
-	v32 = (uint32_t)v;
-	while (v32 >= 100) {
-		r = v32 % 100;
-		v32 /= 100;
-		p -= 2;
-		memcpy(p, digits2 + 2 * r, 2);
+	hi = v / 100000000;
+	if (n <= 16)
+		store8(d, digits8((uint32_t)hi) >> 8 * (16 - n));
+	else {
+		top = hi / 100000000;
+		d[0] = (char)('0' + top);
+		store8(d + 1, digits8((uint32_t)(hi - top * 100000000)));
 	}
-	if (v32 >= 10) {
-		p -= 2;
-		memcpy(p, digits2 + 2 * v32, 2);
-	} else
-		*--p = (char)('0' + v32);
+	store8(d + n - 8, digits8((uint32_t)(v - hi * 100000000)));
 }
 
 /*
  * Write m (n digits, no trailing zeros) as %g would with its exponent x
  * (of the leading digit): fixed when -4 <= x < fixmax, else scientific.
+ * Bytes of buf after the NUL may be overwritten (within NUM_BUFSZ).
  */
 static int
 layout(char *buf, int neg, uint64_t m, int n, int x, int fixmax)
 {
-	char *p = buf;
+	char *p = buf, d[32];
 
 	if (neg)
 		*p++ = '-';
@@ -414,16 +451,18 @@ layout(char *buf, int neg, uint64_t m, int n, int x, int fixmax)
 			put_digits(p, m, n);
 			p += n;
 		} else if (x >= n - 1) {
+			/* x < 17: at most 16 zeros */
 			put_digits(p, m, n);
-			p += n;
-			memset(p, '0', (size_t)(x - n + 1));
-			p += x - n + 1;
+			memcpy(p + n, "0000000000000000", 16);
+			p += x + 1;
 		} else {
-			/* digits one place right, then the integer part
-			 * (at most 16 bytes) back over the gap */
-			put_digits(p + 1, m, n);
-			memmove(p, p + 1, (size_t)x + 1);
+			/* n <= 17 digits with a point after x + 1 <= 16 of
+			   them: two fixed 16-byte copies */
+			memset(d, 0, sizeof(d));
+			put_digits(d, m, n);
+			memcpy(p, d, 16);
 			p[x + 1] = '.';
+			memcpy(p + x + 2, d + x + 1, 16);
 			p += n + 1;
 		}
 	} else {
@@ -798,39 +837,90 @@ is_digit(char c)
 	return (unsigned char)(c - '0') < 10;
 }
 
+/*
+ * Eight ASCII digits at p as one number, or -1 when they are not all
+ * digits (SWAR, after Lemire: each byte tested and combined in place).
+ */
+static int64_t
+digits8_value(const char *p)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	uint64_t v;
+
+	memcpy(&v, p, 8);
+	/* every byte in '0'..'9': no high bit after +0x46, none below '0' */
+	if (((v + UINT64_C(0x4646464646464646)) |
+	    (v - UINT64_C(0x3030303030303030))) & UINT64_C(0x8080808080808080))
+		return -1;
+	v -= UINT64_C(0x3030303030303030);
+	v = v * 10 + (v >> 8);		/* 2-digit values in even bytes */
+	v = ((v & UINT64_C(0x000000ff000000ff)) * UINT64_C(0x000f424000000064) +
+	    (v >> 16 & UINT64_C(0x000000ff000000ff)) *
+	    UINT64_C(0x0000271000000001)) >> 32;
+	return (int64_t)(uint32_t)v;
+#else
+	(void)p;
+	return -1;
+#endif
+}
+
+/*
+ * The digits from p on, into *w (times 10 for each): eight at a time
+ * while eight follow (long outputs of other programs), then one at a
+ * time.  Returns where they end.
+ */
+static inline const char *
+scan_digits(const char *p, const char *end, uint64_t *w)
+{
+	uint64_t v = *w;
+	int64_t v8;
+	unsigned d;
+
+	while (end - p >= 8 && (v8 = digits8_value(p)) >= 0) {
+		v = v * 100000000 + (uint64_t)v8;
+		p += 8;
+	}
+	while (p < end && (d = (unsigned)(unsigned char)*p - '0') < 10) {
+		v = v * 10 + d;
+		p++;
+	}
+	*w = v;
+	return p;
+}
+
 int
 num_parse(const char *s, size_t len, double *out)
 {
 	struct digits ds;
-	const char *p = s, *end = s + len;
+	const char *p = s, *end = s + len, *ip, *fp = NULL;
 	uint64_t w = 0;
-	int eneg = 0;
+	size_t ni, nf = 0;
+	int64_t ex = 0, q;
+	int neg = 0, eneg = 0;
+	double x;
 
+	/* in locals: ds is filled only for the slower paths */
 	if (len == 0)
 		return NUM_EMPTY;
-	ds.neg = 0;
 	if (*p == '+' || *p == '-') {
-		ds.neg = *p == '-';
+		neg = *p == '-';
 		p++;
 	}
 	if (p == end)
 		return NUM_BAD;
 	if (!is_digit(*p) && *p != '.')
-		return parse_special(p, end, ds.neg, out);
+		return parse_special(p, end, neg, out);
 	/* w wraps for more than 19 digits; convert_long starts over then */
-	for (ds.ip = p; p < end && is_digit(*p); p++)
-		w = w * 10 + (uint64_t)(*p - '0');
-	ds.ni = (size_t)(p - ds.ip);
-	ds.fp = NULL;
-	ds.nf = 0;
+	ip = p;
+	p = scan_digits(p, end, &w);
+	ni = (size_t)(p - ip);
 	if (p < end && *p == '.') {
-		for (ds.fp = ++p; p < end && is_digit(*p); p++)
-			w = w * 10 + (uint64_t)(*p - '0');
-		ds.nf = (size_t)(p - ds.fp);
+		fp = ++p;
+		p = scan_digits(p, end, &w);
+		nf = (size_t)(p - fp);
 	}
-	if (ds.ni + ds.nf == 0)
+	if (ni + nf == 0)
 		return NUM_BAD;
-	ds.ex = 0;
 	if (p < end && (*p == 'e' || *p == 'E')) {
 		p++;
 		if (p < end && (*p == '+' || *p == '-')) {
@@ -840,14 +930,28 @@ num_parse(const char *s, size_t len, double *out)
 		if (p == end || !is_digit(*p))
 			return NUM_BAD;
 		for (; p < end && is_digit(*p); p++)
-			if (ds.ex < EXP_CAP)
-				ds.ex = ds.ex * 10 + (*p - '0');
+			if (ex < EXP_CAP)
+				ex = ex * 10 + (*p - '0');
 		if (eneg)
-			ds.ex = -ds.ex;
+			ex = -ex;
 	}
 	if (p != end)
 		return NUM_BAD;
-	if (ds.ni + ds.nf > 19)
+	q = ex - (int64_t)nf;
+#if FLT_EVAL_METHOD == 0
+	/* convert's first exit, for the common short decimal */
+	if (ni + nf <= 19 && w <= UINT64_C(1) << 53 && q >= -22 && q <= 22) {
+		x = (double)w;
+		x = q < 0 ? x / pow10_dbl[-q] : x * pow10_dbl[q];
+		*out = neg ? -x : x;
+		return NUM_OK;
+	}
+#else
+	(void)x;
+#endif
+	ds = (struct digits){ .ip = ip, .fp = fp, .ni = ni, .nf = nf,
+	    .ex = ex, .neg = neg };
+	if (ni + nf > 19)
 		return convert_long(&ds, out);
-	return convert(&ds, w, ds.ex - (int64_t)ds.nf, 0, out);
+	return convert(&ds, w, q, 0, out);
 }

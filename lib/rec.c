@@ -18,16 +18,21 @@
 #define IBUFSZ	(64 * 1024)
 #define OBUFSZ	(128 * 1024)
 #define INVAL	((size_t)1 << (sizeof(size_t) * 8 - 1))
+#define RAWPAD	8
 
 static size_t	fill(struct rec_reader *);
 static int	read_line(struct rec_reader *);
 static void	raw_append(struct rec_reader *, const char *, size_t);
+static size_t	find_delim(const char *, size_t, size_t, char);
 static size_t	val_append(struct rec_reader *, const char *, size_t);
+static void	more_fields(struct rec_reader *);
 static void	add_field(struct rec_reader *, size_t, size_t, size_t, size_t);
 static int	split_csv(struct rec_reader *);
 static int	split_tsv(struct rec_reader *);
 static void	finish_fields(struct rec_reader *);
+static void	wgrow(struct rec_writer *, size_t);
 static void	wreserve(struct rec_writer *, size_t);
+static size_t	put_num(const struct rec_writer *, char *, double);
 
 void (*rec_write_failed)(int);
 
@@ -106,15 +111,49 @@ read_line(struct rec_reader *r)
 	}
 }
 
+/* raw keeps RAWPAD zero bytes after rawlen, for find_delim's loads */
 static void
 raw_append(struct rec_reader *r, const char *s, size_t n)
 {
-	if (r->rawlen + n + 1 > r->rawcap) {
-		r->rawcap = grow(r->rawcap, r->rawlen + n + 1, 256);
+	if (r->rawlen + n + RAWPAD > r->rawcap) {
+		r->rawcap = grow(r->rawcap, r->rawlen + n + RAWPAD, 256);
 		r->raw = xrealloc(r->raw, r->rawcap);
+		r->moved = 1;
 	}
 	memcpy(r->raw + r->rawlen, s, n);
 	r->rawlen += n;
+	memset(r->raw + r->rawlen, 0, RAWPAD);
+}
+
+/*
+ * The first delim in raw[i..end), or end.  Eight bytes at a time (SWAR:
+ * a byte equal to delim becomes zero, and the lowest zero byte is found
+ * exactly); the loads stay within the RAWPAD bytes after rawlen >= end.
+ */
+static inline size_t
+find_delim(const char *raw, size_t i, size_t end, char delim)
+{
+#if (defined(__GNUC__) || defined(__clang__)) && \
+    defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	const uint64_t ones = UINT64_C(0x0101010101010101);
+	const uint64_t d = ones * (unsigned char)delim;
+	uint64_t v, x;
+
+	for (; i < end; i += 8) {
+		memcpy(&v, raw + i, 8);
+		x = v ^ d;
+		x = (x - ones) & ~x & ones << 7;
+		if (x != 0) {
+			i += (size_t)__builtin_ctzll(x) / 8;
+			return i < end ? i : end;
+		}
+	}
+	return end;
+#else
+	const char *q = memchr(raw + i, delim, end - i);
+
+	return q ? (size_t)(q - raw) : end;
+#endif
 }
 
 /* Append decoded bytes; returns the offset where they start. */
@@ -126,35 +165,50 @@ val_append(struct rec_reader *r, const char *s, size_t n)
 	if (r->vallen + n > r->valcap) {
 		r->valcap = grow(r->valcap, r->vallen + n, 256);
 		r->val = xrealloc(r->val, r->valcap);
+		r->moved = 1;
 	}
 	memcpy(r->val + r->vallen, s, n);
 	r->vallen += n;
 	return off;
 }
 
-/* vo is an offset into raw, or INVAL|offset into val. */
 static void
+more_fields(struct rec_reader *r)
+{
+	r->fcap = grow(r->fcap, r->nf + 1, 16);
+	r->f = xrealloc(r->f, r->fcap * sizeof(*r->f));
+	r->voff = xrealloc(r->voff, r->fcap * sizeof(*r->voff));
+}
+
+/*
+ * vo is an offset into raw, or INVAL|offset into val.  The value's pointer
+ * is set now, and again by finish_fields if raw or val moved since.
+ */
+static inline void
 add_field(struct rec_reader *r, size_t roff, size_t rlen, size_t vo,
     size_t vlen)
 {
-	if (r->nf == r->fcap) {
-		r->fcap = grow(r->fcap, r->nf + 1, 16);
-		r->f = xrealloc(r->f, r->fcap * sizeof(*r->f));
-		r->voff = xrealloc(r->voff, r->fcap * sizeof(*r->voff));
-	}
-	r->f[r->nf].roff = roff;
-	r->f[r->nf].rlen = rlen;
-	r->f[r->nf].vlen = vlen;
+	struct rec_field *f;
+
+	if (r->nf == r->fcap)
+		more_fields(r);
+	f = &r->f[r->nf];
+	f->roff = roff;
+	f->rlen = rlen;
+	f->vlen = vlen;
+	f->v = vo & INVAL ? r->val + (vo & ~INVAL) : r->raw + vo;
 	r->voff[r->nf] = vo;
 	r->nf++;
 }
 
-/* Pointers are set only now: raw and val may move while a record grows. */
+/* The pointers again, when raw or val moved while the record grew. */
 static void
 finish_fields(struct rec_reader *r)
 {
 	size_t i;
 
+	if (!r->moved)
+		return;
 	for (i = 0; i < r->nf; i++) {
 		if (r->voff[i] & INVAL)
 			r->f[i].v = r->val + (r->voff[i] & ~INVAL);
@@ -168,6 +222,7 @@ rec_read(struct rec_reader *r)
 {
 	r->rawlen = r->vallen = r->nf = 0;
 	r->err = NULL;
+	r->moved = 0;
 	if (!r->started) {
 		r->started = 1;
 		while (r->ilen - r->ipos < 3 && !r->ieof && fill(r) > 0)
@@ -259,8 +314,7 @@ split_csv(struct rec_reader *r)
 				return REC_ERROR;
 			}
 		} else {
-			q = memchr(r->raw + i, delim, end - i);
-			j = q ? (size_t)(q - r->raw) : end;
+			j = find_delim(r->raw, i, end, delim);
 			vo = i;
 			vlen = j - i;
 			i = j;
@@ -350,12 +404,17 @@ rec_writer_free(struct rec_writer *w)
 }
 
 static void
+wgrow(struct rec_writer *w, size_t n)
+{
+	w->cap = grow(w->cap, w->len + n, OBUFSZ);
+	w->b = xrealloc(w->b, w->cap);
+}
+
+static inline void
 wreserve(struct rec_writer *w, size_t n)
 {
-	if (w->len + n > w->cap) {
-		w->cap = grow(w->cap, w->len + n, OBUFSZ);
-		w->b = xrealloc(w->b, w->cap);
-	}
+	if (w->len + n > w->cap)
+		wgrow(w, n);
 }
 
 void
@@ -385,8 +444,9 @@ rec_sep(struct rec_writer *w)
 void
 rec_put_field(struct rec_writer *w, const char *s, size_t n)
 {
+	const char delim = w->delim;
 	size_t i;
-	char c;
+	char c, *p;
 
 	if (w->fmt == REC_TSV) {
 		for (i = 0; i < n; i++) {
@@ -400,13 +460,22 @@ rec_put_field(struct rec_writer *w, const char *s, size_t n)
 		}
 		return;
 	}
-	for (i = 0; i < n; i++)
-		if (s[i] == w->delim || s[i] == '"' || s[i] == '\n' ||
-		    s[i] == '\r')
+	/*
+	 * Copied as it is while it needs no quotes ('"', '\n', '\r' are below
+	 * '#'; the delimiter may be too); a leading '#' would read back as a
+	 * comment line.  Otherwise the bytes past w->len are written over.
+	 */
+	wreserve(w, n);
+	p = w->b + w->len;
+	for (i = 0; i < n; i++) {
+		c = s[i];
+		if (((unsigned char)c <= '"' || c == delim) && (c == delim ||
+		    c == '"' || c == '\n' || c == '\r'))
 			break;
-	/* a leading '#' would read back as a comment line */
+		p[i] = c;
+	}
 	if (i == n && !(n > 0 && s[0] == '#')) {
-		rec_put(w, s, n);
+		w->len += n;
 		return;
 	}
 	rec_putc(w, '"');
@@ -418,14 +487,31 @@ rec_put_field(struct rec_writer *w, const char *s, size_t n)
 	rec_putc(w, '"');
 }
 
+/* x at p (NUM_BUFSZ bytes free there); returns its length */
+static size_t
+put_num(const struct rec_writer *w, char *p, double x)
+{
+	if (w->prec > 0)
+		return (size_t)num_format_prec(x, w->prec, p);
+	return (size_t)num_format(x, p);
+}
+
 void
 rec_put_num(struct rec_writer *w, double x)
 {
 	wreserve(w, NUM_BUFSZ);
-	if (w->prec > 0)
-		w->len += (size_t)num_format_prec(x, w->prec, w->b + w->len);
-	else
-		w->len += (size_t)num_format(x, w->b + w->len);
+	w->len += put_num(w, w->b + w->len, x);
+}
+
+void
+rec_sep_num(struct rec_writer *w, double x)
+{
+	char *p;
+
+	wreserve(w, 1 + NUM_BUFSZ);
+	p = w->b + w->len;
+	*p = w->fmt == REC_TSV ? '\t' : w->delim;
+	w->len += 1 + put_num(w, p + 1, x);
 }
 
 /* The current record's fields: its raw bytes, or re-encoded. */
