@@ -183,6 +183,8 @@ static double	q_of(double, void *);
 static int	scan_roots(struct pctx *, const double *, int, double,
 		    double *);
 static int	fits_root(const struct pctx *, double);
+static int	hump(struct pctx *, double, double, double, double, int,
+		    double *, double *);
 static int	scan_solve(const struct annulus *, double, double, int,
 		    const double *, int, double *);
 static double	stress_scale(const struct annulus *, double, double);
@@ -1048,16 +1050,18 @@ q_of(double x, void *v)
  * flow need not be monotone in tau_y or K (with a sliding wall a plug on
  * the fixed wall gives way, as the yield stress falls or the consistency
  * grows, to a detached one that carries less), so a measured p' can fit
- * two values: all are found (up to the grid's resolution) and the least
- * is returned.  SLIT_OK with one root, SLIT_ENOTUNIQUE with several or
+ * two values: all are found (each sign change of f on the grid, and the
+ * two roots of a hump of f between grid points that reaches zero, found
+ * by golden sections from each strict local extremum) and the least is
+ * returned; each must pass fits_root().  SLIT_OK with one root, SLIT_ENOTUNIQUE with several or
  * with a range of x over which f is zero to TOL_MATCH, SLIT_ELOW when the
  * flow is above every f (the pressure too weak for it), SLIT_EHIGH below.
  */
 static int
 scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 {
-	double f[SCAN_MAX], r, fmax = -INFINITY;
-	int i, nroot = 0, flat = 0, ok, prev = 0;
+	double f[SCAN_MAX], r, fr, xr, fmax = -INFINITY;
+	int i, k, nroot = 0, flat = 0, ok, prev = 0, sg;
 
 	*root = NAN;
 	for (i = 0; i < nx; i++) {
@@ -1087,9 +1091,70 @@ scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 		if (fits_root(pc, r) && nroot++ == 0)
 			*root = r;
 	}
+	/* a hump of f between grid points that reaches zero: two roots */
+	for (i = 1; i + 1 < nx; i++) {
+		sg = f[i] < 0 ? 1 : -1;
+		if (fabs(f[i]) <= sc || !(sg * f[i] > sg * f[i - 1]) ||
+		    !(sg * f[i] > sg * f[i + 1]) || fabs(f[i - 1]) <= sc ||
+		    fabs(f[i + 1]) <= sc)
+			continue;
+		if (hump(pc, x[i - 1], x[i], x[i + 1], f[i], sg, &r, &fr) != 0)
+			return SLIT_ENOCONV;
+		if ((fr > 0) == (f[i] > 0))
+			continue;
+		if (fr > fmax)
+			fmax = fr;
+		for (k = 0; k < 2; k++) {
+			pc->th = NAN;
+			if (root_brent_fab(q_of, pc, k ? r : x[i - 1], k ? fr :
+			    f[i - 1], k ? x[i + 1] : r, k ? f[i + 1] : fr, 0, 200,
+			    &xr) != ROOT_OK || pc->bad)
+				return SLIT_ENOCONV;
+			if (fits_root(pc, xr) && (nroot++ == 0 || xr < *root))
+				*root = xr;
+		}
+	}
 	if (nroot == 0)
 		return fmax < 0 ? SLIT_ELOW : SLIT_EHIGH;
 	return nroot > 1 || flat ? SLIT_ENOTUNIQUE : SLIT_OK;
+}
+
+/*
+ * Golden sections for the extremum of f (the largest for sg = 1, the
+ * least for -1) over [a, b] about the grid point m of value fm, stopped
+ * once it has crossed zero: *x and *fx, 0; -1 when q_of() failed.
+ */
+static int
+hump(struct pctx *pc, double a, double m, double b, double fm, int sg,
+    double *x, double *fx)
+{
+	const double g = 0.38196601125010515;
+	double u, fu;
+	int n;
+
+	*x = m;
+	*fx = fm;
+	for (n = 0; n < 40 && (*fx > 0) == (fm > 0) && b - a > 1e-7 *
+	    (fabs(a) + fabs(b)); n++) {
+		/* the point in the larger side */
+		u = *x - a > b - *x ? *x - g * (*x - a) : *x + g * (b - *x);
+		pc->th = NAN;
+		fu = q_of(u, pc);
+		if (pc->bad)
+			return -1;
+		if (sg * fu > sg * *fx) {
+			if (u < *x)
+				b = *x;
+			else
+				a = *x;
+			*x = u;
+			*fx = fu;
+		} else if (u < *x)
+			a = u;
+		else
+			b = u;
+	}
+	return 0;
 }
 
 /*

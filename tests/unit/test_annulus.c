@@ -670,6 +670,36 @@ test_roundtrips(void)
 	w = a;
 	CHECK(annulus_solve_K(&w, Q, st.dpdx, &x, &st2) == SLIT_OK);
 	CHECK_NEAR(x, a.K, 1e-9);
+	/*
+	 * Q(K) - Q at this p' rises above zero only for K in about
+	 * (0.97, 1.8), between two points of the scan's grid (factors of
+	 * 4): both roots are found, the least is the true one.  And tau_y
+	 * likewise between two points of its grid (factors of 2).
+	 */
+	a.n = 0.35481058664378273;
+	a.ri = 0.027893046673645956;
+	a.ro = 0.051473431981389144;
+	a.K = 0.96871502391934161;
+	a.tau_y = 725.87295469170101;
+	a.U = -0.021338798732654565;
+	Q = -2.0508976459639834e-05;
+	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+	w = a;
+	CHECK(annulus_solve_K(&w, Q, st.dpdx, &x, &st2) == SLIT_ENOTUNIQUE);
+	CHECK_NEAR(x, a.K, 1e-9);
+	a.n = 1.4248104697208899;
+	a.ri = 0.022658955569752972;
+	a.ro = 0.026972466177294249;
+	a.K = 1.1759837044617085;
+	a.tau_y = 712.52334197634991;
+	a.U = 0.020064469866950287;
+	Q = 7.5794376746334251e-07;
+	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
+	w = a;
+	r = annulus_solve_tau_y(&w, Q, st.dpdx, &x, &st2);
+	CHECK(r == SLIT_OK || r == SLIT_ENOTUNIQUE);
+	w.tau_y = x;
+	CHECK(fits(&w, Q, st.dpdx));
 	/* the fixed walls: always one value */
 	a.U = 0;
 	a.ri = 0.009;
