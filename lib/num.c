@@ -161,9 +161,12 @@ mulshift64(uint64_t m, const uint64_t *mul, int32_t j)
 	u128 s = (b0 >> 64) + (u128)m * mul[1];
 	uint32_t sh = (uint32_t)j - 64;
 
-	/* 54 <= sh <= 61 for every exponent (tests/unit/test_num.c), so a
-	   64-bit funnel shift: cheaper than a general 128-bit one */
-	return (uint64_t)s >> sh | (uint64_t)(s >> 64) << (64 - sh);
+	/* 54 <= sh <= 61 for every exponent field (all 2047 were checked
+	   when this was written), so a 64-bit funnel shift, cheaper than a
+	   general 128-bit one; the general one should that ever fail */
+	if (sh - 1 < 63)
+		return (uint64_t)s >> sh | (uint64_t)(s >> 64) << (64 - sh);
+	return (uint64_t)(s >> sh);
 }
 
 /* divide the bounds by p; was the removed part of vr at least half? */

@@ -278,6 +278,7 @@ split_csv(struct rec_reader *r)
 					if (!read_line(r)) {
 						r->err = "unterminated quoted "
 						    "field at end of input";
+						finish_fields(r);
 						return REC_ERROR;
 					}
 					j = before;
