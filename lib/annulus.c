@@ -363,9 +363,9 @@ gl_sigma(const struct geo *g, int outer, double s, double a, double b,
 
 /*
  * The integrals from the edge (t = 0) to t = L of (t/K)^c times r/S and
- * the rest (v[0..6), as sig_node), FL = (L/K)^c: Gauss-Jacobi on [0, d], d the longest
- * start panel whose ellipse clears the branch point, Gauss-Legendre
- * panels beyond.
+ * the rest (v[0..6), as sig_node), FL = (L/K)^c: Gauss-Jacobi on [0, d],
+ * d the longest start panel whose ellipse clears the branch point,
+ * Gauss-Legendre panels beyond.
  */
 static void
 int_sigma(const struct geo *g, int outer, double s, double L, double FL,
@@ -1052,10 +1052,11 @@ q_of(double x, void *v)
  * grows, to a detached one that carries less), so a measured p' can fit
  * two values: all are found (each sign change of f on the grid, and the
  * two roots of a hump of f between grid points that reaches zero, found
- * by golden sections from each strict local extremum) and the least is
- * returned; each must pass fits_root().  SLIT_OK with one root, SLIT_ENOTUNIQUE with several or
- * with a range of x over which f is zero to TOL_MATCH, SLIT_ELOW when the
- * flow is above every f (the pressure too weak for it), SLIT_EHIGH below.
+ * by golden sections from each strict local extremum), each must pass
+ * fits_root(), and the least is returned.  SLIT_OK with one root,
+ * SLIT_ENOTUNIQUE with several or with a range of x over which f is zero
+ * to TOL_MATCH, SLIT_ELOW when the flow is above every f (the pressure
+ * too weak for it), SLIT_EHIGH below.
  */
 static int
 scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)

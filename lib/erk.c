@@ -196,8 +196,8 @@ erk_no_input(struct erk *e)
 	die_hook = flush_current;
 	rec_write_failed = write_failed;
 	rec_reader_init(&e->impl.in, STDIN_FILENO, REC_CSV, ',');
-	rec_writer_init(&e->impl.out, STDOUT_FILENO, e->impl.ofmt ? e->impl.ofmt : REC_CSV,
-	    e->impl.ofmt == REC_TSV ? '\t' : ',');
+	rec_writer_init(&e->impl.out, STDOUT_FILENO, e->impl.ofmt ?
+	    e->impl.ofmt : REC_CSV, e->impl.ofmt == REC_TSV ? '\t' : ',');
 	e->impl.out.prec = e->impl.prec;
 	e->impl.nslot = 0;
 	e->impl.ring = NULL;
