@@ -39,6 +39,10 @@ static void	obey_stop(struct erk *);
 static int	fill_window(struct erk *);
 static void	bytes_append(char **, size_t *, size_t *, const char *,
 		    size_t);
+static inline const char *param_check(const struct rec_field *,
+		    const struct erk_param *, double *);
+static void	param_msg(const struct rec_field *, const char *, char *,
+		    size_t);
 static int	parse_param(const struct rec_reader *, const struct erk_param *,
 		    double *, char *, size_t);
 static const char *column_list(const struct erk *, char *, size_t);
@@ -565,34 +569,55 @@ erk_have(const struct erk_param *p)
  * Quantity p of record r in canonical units, checked against p's flags.
  * Returns 0, or -1 with the reason in msg.
  */
+/*
+ * The value of a parameter's field: NULL when it is good (*x in canonical
+ * units), else why not.  The good case is the record loop's, so it stays
+ * small; the message is made only for a bad one (param_msg()).
+ */
+static inline const char *
+param_check(const struct rec_field *f, const struct erk_param *p, double *x)
+{
+	int k = num_parse(f->v, f->vlen, x);
+
+	if (k == NUM_EMPTY)
+		return "missing value";
+	if (k != NUM_OK)
+		return k == NUM_RANGE ? "out of range" : "not a number";
+	*x *= p->scale;
+	if (!(p->flags & PAR_NONFINITE) && !isfinite(*x))
+		return "not a finite number";
+	if ((p->flags & PAR_POSITIVE) && !(*x > 0))
+		return "must be > 0";
+	if ((p->flags & PAR_NONNEG) && !(*x >= 0))
+		return "must be >= 0";
+	return NULL;
+}
+
+/* the message for param_check()'s why: the field quoted after it */
+static void
+param_msg(const struct rec_field *f, const char *why, char *msg, size_t size)
+{
+	char q[96];
+
+	if (strcmp(why, "missing value") == 0) {
+		snprintf(msg, size, "%s", why);
+		return;
+	}
+	erk_quote(q, sizeof(q), f->v, f->vlen);
+	snprintf(msg, size, "%s: %s", why, q);
+}
+
+/* a parameter's value from record r: 0, or -1 with the message in msg */
 static int
 parse_param(const struct rec_reader *r, const struct erk_param *p, double *x,
     char *msg, size_t size)
 {
 	const struct rec_field *f = &r->f[p->col];
-	const char *why = NULL;
-	char q[96];
-	int k;
+	const char *why = param_check(f, p, x);
 
-	k = num_parse(f->v, f->vlen, x);
-	if (k == NUM_EMPTY) {
-		snprintf(msg, size, "missing value");
-		return -1;
-	}
-	if (k == NUM_OK) {
-		*x *= p->scale;
-		if (!(p->flags & PAR_NONFINITE) && !isfinite(*x))
-			why = "not a finite number";
-		else if ((p->flags & PAR_POSITIVE) && !(*x > 0))
-			why = "must be > 0";
-		else if ((p->flags & PAR_NONNEG) && !(*x >= 0))
-			why = "must be >= 0";
-		else
-			return 0;
-	} else
-		why = k == NUM_RANGE ? "out of range" : "not a number";
-	erk_quote(q, sizeof(q), f->v, f->vlen);
-	snprintf(msg, size, "%s: %s", why, q);
+	if (why == NULL)
+		return 0;
+	param_msg(f, why, msg, size);
 	return -1;
 }
 
@@ -600,6 +625,7 @@ double
 erk_get(struct erk *e, struct erk_param *p)
 {
 	const struct rec_field *f;
+	const char *why;
 	char msg[160];
 	double x;
 
@@ -607,20 +633,12 @@ erk_get(struct erk *e, struct erk_param *p)
 		return NAN;
 	if (p->col < 0)
 		return p->value;
-	/* the common case, a good number, without parse_param's frame */
 	f = &e->impl.cr->f[p->col];
-	if (num_parse(f->v, f->vlen, &x) == NUM_OK) {
-		x *= p->scale;
-		if ((isfinite(x) || (p->flags & PAR_NONFINITE)) &&
-		    (x > 0 || !(p->flags & PAR_POSITIVE)) &&
-		    (x >= 0 || !(p->flags & PAR_NONNEG)))
-			return x;
-	}
-	if (parse_param(e->impl.cr, p, &x, msg, sizeof(msg)) != 0) {
-		erk_fail(e, p, "%s", msg);
-		return NAN;
-	}
-	return x;
+	if ((why = param_check(f, p, &x)) == NULL)
+		return x;
+	param_msg(f, why, msg, sizeof(msg));
+	erk_fail(e, p, "%s", msg);
+	return NAN;
 }
 
 int
