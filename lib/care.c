@@ -9,6 +9,9 @@
 
 #define SIGN_MAXIT	100
 #define NK_MAXIT	8
+/* the largest relative residual of a solution (the sign function stops
+ * at its rounding floor; the refinement must then get this far) */
+#define CARE_TOL	1e-8
 
 void
 mat_mul(const double *a, const double *b, double *c, size_t m, size_t k,
@@ -210,14 +213,18 @@ symmetrise(double *x, size_t n)
 /*
  * One step of the scaled Newton iteration for the matrix sign over the n
  * entries of a: a = (c a + ai / c) / 2, ai the inverse of a.  1 when it
- * has converged (after the first step, it, a change of at most tol times
- * the new norm), -1 when it overflowed, 0 to go on.
+ * has converged, -1 when it overflowed, 0 to go on.  Converged: after
+ * the first step, the change (relative to the new norm) is at most tol,
+ * or it is below 1e-6 and no less than half the last (*last): the
+ * iteration, quadratic until then, has reached the noise of the
+ * inverses of an ill-conditioned a (Higham, Functions of Matrices, 5.8),
+ * and the refinement that follows is what makes the solution exact.
  */
 static int
 sign_step(double *a, const double *ai, size_t n, double c, double tol,
-    size_t it)
+    size_t it, double *last)
 {
-	double diff = 0, nrm = 0, nv;
+	double diff = 0, nrm = 0, nv, d;
 	size_t i;
 
 	for (i = 0; i < n; i++) {
@@ -228,7 +235,15 @@ sign_step(double *a, const double *ai, size_t n, double c, double tol,
 	}
 	if (!isfinite(nrm))
 		return -1;
-	return diff <= tol * nrm && it > 0;
+	d = diff / nrm;
+	if (it == 0) {
+		*last = d;
+		return 0;
+	}
+	if (d <= tol || (d <= 1e-6 && d > 0.5 * *last))
+		return 1;
+	*last = d;
+	return 0;
 }
 
 /*
@@ -244,7 +259,7 @@ lyap_sign(const double *a, const double *q, double *p, size_t n)
 	double *ak = xmalloc(nn * sizeof(*ak)), *ai = xmalloc(nn * sizeof(*ai));
 	double *qk = xmalloc(nn * sizeof(*qk)), *t = xmalloc(nn * sizeof(*t));
 	double *t2 = xmalloc(nn * sizeof(*t2)), *u = xmalloc(nn * sizeof(*u));
-	double ld, c;
+	double ld, c, last = 0;
 	int rc = -1, st;
 
 	memcpy(ak, a, nn * sizeof(*ak));
@@ -259,7 +274,7 @@ lyap_sign(const double *a, const double *q, double *p, size_t n)
 		mat_mul(t2, t, u, n, n, n);
 		for (i = 0; i < nn; i++)
 			qk[i] = 0.5 * (c * qk[i] + u[i] / c);
-		if ((st = sign_step(ak, ai, nn, c, 1e-13, it)) < 0)
+		if ((st = sign_step(ak, ai, nn, c, 1e-13, it, &last)) < 0)
 			goto out;
 		if (st)
 			break;
@@ -312,7 +327,7 @@ lyap_solve(const double *a, const double *q, double *p, size_t n,
 		best = rr;
 		memcpy(p, pn, nn * sizeof(*p));
 	}
-	if (!isfinite(best))
+	if (!(best <= CARE_TOL))
 		goto out;
 	if (resid)
 		*resid = best;
@@ -360,7 +375,7 @@ care_solve(const double *a, const double *b, const double *q,
 	double *work = xmalloc(3 * n * sizeof(*work));
 	double *res = xmalloc(nn * sizeof(*res)), *xn = xmalloc(nn * sizeof(*xn));
 	double *ak = xmalloc(nn * sizeof(*ak)), *qk = xmalloc(nn * sizeof(*qk));
-	double ld, c, rr, best;
+	double ld, c, rr, best, last = 0;
 	int rc = -1, st;
 
 	if (mat_inv(r, ri, m, NULL) != 0)
@@ -404,7 +419,8 @@ care_solve(const double *a, const double *b, const double *q,
 		if (mat_inv(z, zi, n2, &ld) != 0)
 			goto out;
 		c = it < 30 ? exp2(-ld / (double)n2) : 1;
-		if ((st = sign_step(z, zi, n2 * n2, c, 1e-12, it)) < 0)
+		if ((st = sign_step(z, zi, n2 * n2, c, 1e-12, it, &last)) <
+		    0)
 			goto out;
 		if (st)
 			break;
@@ -444,7 +460,7 @@ care_solve(const double *a, const double *b, const double *q,
 		best = rr;
 		memcpy(x, xn, nn * sizeof(*x));
 	}
-	if (!isfinite(best))
+	if (!(best <= CARE_TOL))
 		goto out;
 	if (resid)
 		*resid = best;

@@ -90,6 +90,27 @@ test_care(void)
 	   Q - N R^-1 N^T: check the gain's optimality by the residual */
 	CHECK(care_solve(A, B, Q, &R, N, 2, 1, X, G, &res) == 0);
 	CHECK(res < 1e-13);
+	/* cheap control: the double integrator with R = rho has x12 =
+	   sqrt(rho), x22 = sqrt(rho (1 + 2 x12)), x11 = x12 x22 / rho; the
+	   sign iteration meets the noise of an ill-conditioned Hamiltonian
+	   before its change falls to 1e-12 (it used to fail below 1e-12) */
+	{
+		static const double rhos[] = { 1e-8, 1e-13, 1e-16 };
+		size_t i;
+
+		for (i = 0; i < sizeof(rhos) / sizeof(rhos[0]); i++) {
+			double rho = rhos[i], x12 = sqrt(rho), x22 = sqrt(rho *
+			    (1 + 2 * x12)), x11 = x12 * x22 / rho;
+
+			CHECK_MSG(care_solve(A, B, Q, &rho, NULL, 2, 1, X, G,
+			    &res) == 0, "rho %g: no solution", rho);
+			CHECK_MSG(fabs(X[0] / x11 - 1) < 1e-9 && fabs(X[1] /
+			    x12 - 1) < 1e-9 && fabs(X[3] / x22 - 1) < 1e-9,
+			    "rho %g: X %g %g %g, closed form %g %g %g", rho,
+			    X[0], X[1], X[3], x11, x12, x22);
+			CHECK_MSG(res < 1e-12, "rho %g: residual %g", rho, res);
+		}
+	}
 	/* scalar with a cross term n: x solves 2 a x - (b x + n)^2 / r
 	   + q = 0 */
 	{
@@ -132,7 +153,7 @@ test_laws(void)
 	struct st_sim sim;
 	struct ctl c;
 	size_t l;
-	int i, bad, nonbinary, on;
+	int i, k, bad, nonbinary, on;
 
 	dyke();
 	for (l = 0; l < sizeof(laws) / sizeof(laws[0]); l++) {
@@ -140,6 +161,25 @@ test_laws(void)
 		    &c) == ST_OK);
 		ctl_init(&c, laws[l], &sim);
 		if (laws[l] == CTL_CLIPPED) {
+			/* cheaper control than the default 1e-12 (which the
+			   sign iteration's old stop could not reach): the
+			   equation solved, and the gain grows as R falls */
+			static const double rs[] = { 1e-10, 1e-13, 1e-14,
+				1e-16 };
+			double gn, last = 0;
+			size_t j;
+
+			for (j = 0; j < sizeof(rs) / sizeof(rs[0]); j++) {
+				CHECK_MSG(ctl_lqr(&c, &sim, 3, 1, 0, 0, rs[j]) ==
+				    0, "LQR R %g: no solution", rs[j]);
+				CHECK_MSG(c.resid < 1e-12, "LQR R %g: residual "
+				    "%g", rs[j], c.resid);
+				for (gn = 0, k = 0; k < 6; k++)
+					gn += c.g[k] * c.g[k];
+				CHECK_MSG(gn > last, "LQR R %g: |G|^2 %g not "
+				    "above %g", rs[j], gn, last);
+				last = gn;
+			}
 			CHECK(ctl_lqr(&c, &sim, 3, 1, 0, 0, 1e-12) == 0);
 			CHECK(c.resid < 1e-9);
 		}
@@ -154,7 +194,6 @@ test_laws(void)
 		for (i = 1; i <= 2000; i++) {
 			double t = i * 0.002, ag = 3 * sin(30 * t) *
 			    sin(3.14159 * t / 4), want = -1, fc = 0, f;
-			int k;
 
 			/* what the law must say at this sampling instant */
 			f = sim.f[0];
