@@ -15,6 +15,7 @@
  * Both ends are evaluated, not trusted: the bracket is widened if the
  * bound should ever fail.  Brent then converges in about ten evaluations.
  */
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -229,7 +230,9 @@ split_root(const struct damper *d, double v, struct damper_state *st)
 	lo = newtonian_dpdx(d, v);
 	glo = split_g(lo, &a);
 	hmin = d->hi < d->ho ? d->hi : d->ho;
-	step = 3 * d->tau_y / hmin;
+	/* the bound above the Newtonian p', or, for a yield stress far
+	 * below p''s rounding, a step that lo + step still tells apart */
+	step = fmax(3 * d->tau_y / hmin, 4 * DBL_EPSILON * lo);
 	if (glo > 0) {	/* rounding at a tiny tau_y: the root is below */
 		hi = lo;
 		ghi = glo;

@@ -114,7 +114,8 @@ double	damper_tau_y_power(double alpha, double beta, double E);
  * every gap, Qi(p') and Qo(p') the exact slit flows (slit_state_at), and
  * continuity (6.3), solved as one root in p' bracketed between the
  * Newtonian split (a yield stress only lowers the flow at a given p') and
- * that plus 3 tau_y/min(hi, ho); then the force (6.8)
+ * that plus 3 tau_y/min(hi, ho) (at least a few roundings of p', for a
+ * vanishing tau_y); then the force (6.8)
  *     f = p' l W b - 2 tau_w l b.
  * N = 1 needs no root (Qo = b W v/2).  tau_y = 0 is the closed form of
  * damper_newtonian().  Returns DAMPER_OK, DAMPER_STATIC (v = 0: f = 0,

@@ -274,11 +274,6 @@ st_damper_force(const struct st_damper *d, const double *s, double x,
 	case SD_BINGHAM:
 		dev = d->dev;
 		dev.tau_y = damper_tau_y_power(d->alpha, d->beta, u);
-		/* a yield stress of a lagged field decaying to 0 can be
-		   1e-40 Pa, where damper_split's root does not converge:
-		   below 1e-9 Pa it is no yield stress at all */
-		if (dev.tau_y < 1e-9)
-			dev.tau_y = 0;
 		{
 			double v0 = d->v0 > 0 ? d->v0 : 1e-3;
 

@@ -200,12 +200,23 @@ test_newtonian(void)
 	/* damper_split with tau_y = 0 is the same closed form */
 	CHECK(damper_split(&d, 0.01, &t) == DAMPER_OK);
 	CHECK_REL(t.f, 463.0 / 6, 1e-14);
-	/* a vanishing yield stress goes through the root and lands there */
-	d.tau_y = 1e-9;
-	CHECK(damper_split(&d, 0.01, &t) == DAMPER_OK);
-	CHECK_REL(t.f, 463.0 / 6, 1e-9);
-	CHECK_REL(t.Qi, s.Qi, 1e-9);
-	CHECK(t.neval > 0);
+	/* a vanishing yield stress goes through the root and lands there,
+	   down to one far below the rounding of p' (a lagged field's decay
+	   gives 1e-40 Pa) */
+	{
+		static const double tys[] = { 1e-9, 1e-14, 1e-20, 1e-40,
+			1e-300 };
+		size_t i;
+
+		for (i = 0; i < sizeof(tys) / sizeof(tys[0]); i++) {
+			d.tau_y = tys[i];
+			CHECK_MSG(damper_split(&d, 0.01, &t) == DAMPER_OK,
+			    "tau_y %g: no split", tys[i]);
+			CHECK_REL(t.f, 463.0 / 6, 1e-9);
+			CHECK_REL(t.Qi, s.Qi, 1e-9);
+			CHECK(t.neval > 0);
+		}
+	}
 	/* equal flows: Q = b W v/4 = 9e-6, p' = 12 eta Q/(b hi^3) (U = 0),
 	 * f = 3 p' l (t + hi) b */
 	d.tau_y = 0;
