@@ -54,8 +54,72 @@
 /* points of the scans of the inverses */
 #define SCAN_MAX	64
 #define MAXDEPTH	48
+/* a rho beyond what any rule needs */
+#define RHO_FAR		1e6
 
 static const int sizes[ANN_NRULES] = { 4, 6, 8, 12, 16 };
+/* pick()'s rho for each rule: exp(16.5/m) */
+static const double pick_need[ANN_NRULES] = { 61.87, 15.64, 7.87, 3.96,
+	2.80 };
+
+/*
+ * The least rho at which m-point Gauss-Legendre (m = 4, 6, 8, 12, 16)
+ * integrates over [-1, 1], to 4.7e-15 (e^-33, as pick()), a pole
+ * (x - x0)^-c, x0 = -(rho + 1/rho)/2, and a zero (x0 - x)^c, x0 = (rho +
+ * 1/rho)/2 (c + 1/2: a non-integer power is the harder), each row c and
+ * the five rho; solved once in 40-digit arithmetic (mpmath).  A pole of
+ * order 1 is pick()'s; a higher one asks for about 17c (m = 4) to 0.18c
+ * (m = 16), and a zero of an order above 5 grows as steeply.  The direct
+ * integrand has a pole of order c = 1/n at r = 0 (the stress C/r) and
+ * zeros of order c at the plug edges, and the stress-space weight (t/K)^c
+ * a zero at t = 0: pick() alone left 1e-6 of the flow of a nearly
+ * plastic fluid (n = 0.065) in 12 nodes.
+ */
+static const double pole_tab[][1 + ANN_NRULES] = {
+	{ 1, 64.94, 16.18, 8.068, 4.021, 2.838 },
+	{ 2, 85.46, 20.03, 9.628, 4.593, 3.16 },
+	{ 4, 122.9, 26.92, 12.37, 5.568, 3.689 },
+	{ 8, 194.3, 39.82, 17.42, 7.288, 4.587 },
+	{ 16, 334, 64.73, 27.03, 10.45, 6.187 },
+	{ 32, 611, 113.8, 45.8, 16.48, 9.177 },
+	{ 64, 1163, 211.4, 82.97, 28.31, 14.96 },
+	{ 128, 2268, 406.3, 157.1, 51.78, 26.38 },
+	{ 256, 4475, 795.9, 305.2, 98.61, 49.1 },
+	{ 512, 8890, 1575, 601.3, 192.2, 94.49 },
+	{ 1024, 1.772e4, 3133, 1193, 379.4, 185.2 },
+};
+static const double zero_tab[][1 + ANN_NRULES] = {
+	{ 4.5, 28.42, 7.045, 3.649, 1.944, 1.45 },
+	{ 8.5, 75.41, 7.636, 2.966, 1, 1 },
+	{ 16.5, 220.6, 31.41, 7.835, 1, 1 },
+	{ 32.5, 498.5, 81.24, 27.83, 6.122, 1 },
+	{ 64.5, 1051, 179, 65.18, 18.25, 7.337 },
+	{ 128.5, 2155, 373.9, 139.3, 41.77, 18.86 },
+	{ 256.5, 4363, 763.5, 287.4, 88.62, 41.6 },
+	{ 512.5, 8778, 1543, 583.5, 182.2, 86.99 },
+	{ 1024.5, 1.761e4, 3101, 1176, 369.4, 177.7 },
+};
+
+/* a table's rho at c: ln rho linear in ln c between its rows (its first
+ * row below them, its last above), and never below pick()'s */
+static void
+order_rules(const double (*tab)[1 + ANN_NRULES], int rows, double c,
+    double *need)
+{
+	double f = 0, x;
+	int i, k;
+
+	for (i = 0; i + 2 < rows && c > tab[i + 1][0]; i++)
+		;
+	if (c > tab[i][0])
+		f = fmin(1, log(c / tab[i][0]) / log(tab[i + 1][0] /
+		    tab[i][0]));
+	for (k = 0; k < ANN_NRULES; k++) {
+		x = exp((1 - f) * log(tab[i][1 + k]) + f *
+		    log(tab[i + 1][1 + k]));
+		need[k] = fmax(x, pick_need[k]);
+	}
+}
 
 /* Gauss-Legendre on [0, 1] (quad_gauss_jacobi() with c = 0, symmetrised) */
 static const double gl4[4][2] = {
@@ -150,6 +214,8 @@ static int	rules(struct annulus *);
 static const double (*gj(struct ann_rules *, int))[2];
 static double	rho(double, double, double, double);
 static int	pick(double);
+static void	order_rules(const double (*)[1 + ANN_NRULES], int, double,
+		    double *);
 static double	pw(double, double);
 static void	acc_zero(struct acc *);
 static inline void sig_node(const struct geo *, int, double, double, double,
@@ -158,8 +224,14 @@ static void	gl_sigma(const struct geo *, int, double, double, double,
 		    double *, int);
 static void	int_sigma(const struct geo *, int, double, double, double,
 		    double *);
-static void	gl_r(const struct geo *, double, double, struct acc *, int);
-static int	near_r(const struct geo *, double, double, double *);
+static void	gl_r_rule(const struct geo *, double, double, int,
+		    struct acc *);
+static void	acc_add(struct acc *, const struct acc *);
+static void	gl_r(const struct geo *, double, double, struct acc *, int,
+		    double, double);
+static int	near_r(const struct geo *, double, double, double *,
+		    double *);
+static int	pick_from(double, const double *);
 static void	layer(const struct geo *, int, double, double, double, int,
 		    struct acc *);
 static void	wall_sigma(const struct geo *, int, double, double, double,
@@ -245,21 +317,25 @@ rules(struct annulus *a)
 		return 0;
 	a->rules.c = c;
 	a->rules.ready = 0;
+	order_rules(pole_tab, (int)(sizeof(pole_tab) / sizeof(pole_tab[0])),
+	    c, a->rules.pole);
+	order_rules(zero_tab, (int)(sizeof(zero_tab) / sizeof(zero_tab[0])),
+	    c, a->rules.zero);
 	/* the smallest rule now, so that a bad n shows at once */
 	return quad_gauss_jacobi(sizes[0], c, x, w);
 }
 
 /*
  * The Bernstein ellipse parameter of the point zr + i zi for [a, b]
- * (only as far as pick() needs it: beyond 2 |w| > 63, any large value).
+ * (only as far as the rules need it: beyond 2 |w| > 2e5, RHO_FAR).
  */
 static double
 rho(double a, double b, double zr, double zi)
 {
 	double wr = (2 * zr - a - b) / (b - a), wi = 2 * zi / (b - a), ae;
 
-	if (wr * wr + wi * wi > 1024)	/* rho > 2|w| - 1/|w| > 63 */
-		return 1e3;
+	if (wr * wr + wi * wi > 1e10)	/* rho > 2|w| - 1/|w| > 2e5 */
+		return RHO_FAR;
 	ae = 0.5 * (sqrt((wr - 1) * (wr - 1) + wi * wi) +
 	    sqrt((wr + 1) * (wr + 1) + wi * wi));
 	return ae + sqrt((ae - 1) * (ae + 1));
@@ -268,15 +344,19 @@ rho(double a, double b, double zr, double zi)
 /*
  * The rule for a panel of ellipse parameter r, or -1 when it must be
  * split: m nodes when r^(2m) > e^33 (an error of a few 1e-15 of the
- * integral at most; the results are verified to 1e-12).
+ * integral at most; the results are verified to 1e-12), for a singular
+ * point of order at most 1 (a pole, a square root, a zero (r - r_k)^c).
  */
 static int
 pick(double r)
 {
-	/* exp(16.5/m) for m = 4, 6, 8, 12, 16 */
-	static const double need[ANN_NRULES] = {
-		61.87, 15.64, 7.87, 3.96, 2.80
-	};
+	return pick_from(r, pick_need);
+}
+
+/* the first rule k whose need[k] r reaches, or -1 */
+static int
+pick_from(double r, const double *need)
+{
 	int k;
 
 	for (k = 0; k < ANN_NRULES; k++)
@@ -343,9 +423,15 @@ gl_sigma(const struct geo *g, int outer, double s, double a, double b,
     double *v, int depth)
 {
 	double h, t, wt;
-	int k, i;
+	int k, k0, i;
 
+	/* the branch point of 1/S, and the zero of (t/K)^c at t = 0 */
 	k = pick(rho(a, b, g->zr, g->zi));
+	k0 = pick_from(rho(a, b, 0, 0), g->ru->zero);
+	if (k >= 0 && k0 > k)
+		k = k0;
+	else if (k0 < 0)
+		k = -1;
 	if (k < 0 && depth < MAXDEPTH) {
 		gl_sigma(g, outer, s, a, 0.5 * (a + b), v, depth + 1);
 		gl_sigma(g, outer, s, 0.5 * (a + b), b, v, depth + 1);
@@ -397,14 +483,15 @@ int_sigma(const struct geo *g, int outer, double s, double L, double FL,
 }
 
 /*
- * The nearest singular point of the direct integrand in r (r = 0, and
- * the four roots of |tau| = tau_y, complex when D^2 < 0) for the panel
- * [a, b]: its rho.
+ * The nearest singular points of the direct integrand in r for the panel
+ * [a, b]: *rr the rho of the four roots of |tau| = tau_y (complex when D^2
+ * < 0), where the shear rate goes to 0 as (r - r_k)^c, and *r0 that of
+ * r = 0, where it has a pole of order c (the stress C/r).
  */
 static int
-near_r(const struct geo *g, double a, double b, double *rr)
+near_r(const struct geo *g, double a, double b, double *rr, double *r0)
 {
-	double r = rho(a, b, 0, 0), x, im, re, q;
+	double r = RHO_FAR, x, im, re, q;
 	int s;
 
 	if (g->p > 0) {
@@ -430,26 +517,17 @@ near_r(const struct geo *g, double a, double b, double *rr)
 			r = x;
 	}
 	*rr = r;
+	*r0 = rho(a, b, 0, 0);
 	return 0;
 }
 
-/* Gauss-Legendre in r over [a, b], the shear rate evaluated directly */
+/* rule k on [a, b] of the direct integrand, added into A */
 static void
-gl_r(const struct geo *g, double a, double b, struct acc *A, int depth)
+gl_r_rule(const struct geo *g, double a, double b, int k, struct acc *A)
 {
-	double rr, h, r, wt, tau, ex, F, gam, dg, w2;
-	int k, i;
+	double h = b - a, r, wt, tau, ex, F, gam, dg, w2;
+	int i;
 
-	near_r(g, a, b, &rr);
-	k = pick(rr);
-	if (k < 0 && depth < MAXDEPTH) {
-		gl_r(g, a, 0.5 * (a + b), A, depth + 1);
-		gl_r(g, 0.5 * (a + b), b, A, depth + 1);
-		return;
-	}
-	if (k < 0)
-		k = ANN_NRULES - 1;
-	h = b - a;
 	for (i = 0; i < sizes[k]; i++) {
 		r = a + h * gl[k][i][0];
 		wt = h * gl[k][i][1];
@@ -470,6 +548,80 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth)
 		A->dJ[0] += wt * w2 * dg * -0.5 * r;
 		A->dJ[1] += wt * w2 * dg / r;
 	}
+}
+
+static void
+acc_add(struct acc *A, const struct acc *B)
+{
+	A->I0 += B->I0;
+	A->J += B->J;
+	A->sI0 += B->sI0;
+	A->sJ += B->sJ;
+	A->dI0[0] += B->dI0[0];
+	A->dI0[1] += B->dI0[1];
+	A->dJ[0] += B->dJ[0];
+	A->dJ[1] += B->dJ[1];
+}
+
+/*
+ * Gauss-Legendre in r over [a, b], the shear rate evaluated directly.
+ * Above c = 4.5 the pole at r = 0 and the zeros at the edges are each
+ * steep, and their product more than either table says: the rule is then
+ * checked against the same rule on the two halves, whose sum is taken
+ * when the two agree within tI and tJ (< 0: 1e-14 of this panel's
+ * magnitudes) or the rounding, and each half is taken on its own, with
+ * half of them, otherwise.
+ */
+static void
+gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
+    double tI, double tJ)
+{
+	double rr, r0, m, nI, nJ;
+	struct acc W, H;
+	int k, k0;
+
+	near_r(g, a, b, &rr, &r0);
+	k = pick_from(rr, g->ru->zero);
+	k0 = pick_from(r0, g->ru->pole);
+	if (k >= 0 && k0 > k)
+		k = k0;
+	else if (k0 < 0)
+		k = -1;
+	m = 0.5 * (a + b);
+	if (k < 0 && depth < MAXDEPTH) {
+		gl_r(g, a, m, A, depth + 1, tI, tJ);
+		gl_r(g, m, b, A, depth + 1, tI, tJ);
+		return;
+	}
+	if (k < 0)
+		k = ANN_NRULES - 1;
+	if (!(g->c > 4.5)) {
+		gl_r_rule(g, a, b, k, A);
+		return;
+	}
+	acc_zero(&W);
+	acc_zero(&H);
+	gl_r_rule(g, a, b, k, &W);
+	gl_r_rule(g, a, m, k, &H);
+	gl_r_rule(g, m, b, k, &H);
+	if (tI < 0) {
+		tI = 1e-14 * H.sI0;
+		tJ = 1e-14 * H.sJ;
+	}
+	/* never below the rounding of the sums, nor of the shear rate
+	 * itself, c eps (|p'r/2| + |C/r|)/(|tau| - tau_y) of it, which near
+	 * an edge is far above eps */
+	nI = 16 * DBL_EPSILON * (H.sI0 + fabs(H.dI0[0] * g->p) +
+	    fabs(H.dI0[1] * g->C));
+	nJ = 16 * DBL_EPSILON * (H.sJ + fabs(H.dJ[0] * g->p) +
+	    fabs(H.dJ[1] * g->C));
+	if ((fabs(W.I0 - H.I0) <= fmax(tI, nI) && fabs(W.J - H.J) <=
+	    fmax(tJ, nJ)) || depth >= MAXDEPTH) {
+		acc_add(A, &H);
+		return;
+	}
+	gl_r(g, a, m, A, depth + 1, 0.5 * tI, 0.5 * tJ);
+	gl_r(g, m, b, A, depth + 1, 0.5 * tI, 0.5 * tJ);
 }
 
 /*
@@ -545,7 +697,7 @@ layer(const struct geo *g, int outer, double ra, double rb, double e,
 		A->dJ[1] -= B.dJ[1];
 		return;
 	}
-	gl_r(g, ra, rb, A, 0);
+	gl_r(g, ra, rb, A, 0, -1, -1);
 }
 
 /* all the layers within [ra, rb] */
@@ -561,7 +713,7 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
 		if (g->c == 1)
 			bingham_piece(g, ra, rb, NAN, -1, A);
 		else
-			gl_r(g, ra, rb, A, 0);
+			gl_r(g, ra, rb, A, 0, -1, -1);
 		return;
 	}
 	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
@@ -906,7 +1058,7 @@ annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
 		p0 = 2 * ts / hs.h;
 		C0 = 0.5 * p0 * cx_rm2(a);
 	}
-	ps = fabs(p0) + 2 * ts / hs.h;
+	ps = flow2_pscale(p0, 2 * ts / hs.h);
 	if (!(ts > 0) || !isfinite(ts))
 		ts = ps = 1;
 	cx.a = a;
@@ -942,7 +1094,7 @@ annulus_dpdx_from(struct annulus *a, double Q, double p0, double C0,
 	if (!isfinite(p0) || !isfinite(C0))
 		return annulus_dpdx(a, Q, st);
 	ts = stress_scale(a, p0, a->K) + a->tau_y;
-	ps = fabs(p0) + 2 * ts / h;
+	ps = flow2_pscale(p0, 2 * ts / h);
 	cx.a = a;
 	cx.Q = Q;
 	cx.rm = 0.5 * (a->ri + a->ro);

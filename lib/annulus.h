@@ -45,6 +45,9 @@ struct ann_rules {
 	double c;		/* 1/n of the rules; 0 before the first use */
 	unsigned ready;		/* which of gj[] are made */
 	double gj[ANN_NRULES][16][2];	/* Gauss-Jacobi x^c on [0, 1] */
+	double pole[ANN_NRULES];	/* the least rho of each Gauss-Legendre
+					   rule for a pole of order c, */
+	double zero[ANN_NRULES];	/* and for a zero of order c */
 };
 
 struct annulus {

@@ -173,6 +173,12 @@ nested:
 	    ev);
 }
 
+double
+flow2_pscale(double p0, double py)
+{
+	return p0 != 0 && isfinite(p0) ? fabs(p0) : py;
+}
+
 /* F2 along F1 = 0 */
 static double
 nest_g(double p, void *v)

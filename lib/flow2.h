@@ -46,6 +46,16 @@ int	flow2_solve_th(flow2_fn, void *, double p, double th0, double thscale,
 int	flow2_solve(flow2_fn, void *, double p0, double th0, double pscale,
 	    double thscale, double *p, double *th, struct flow2_eval *ev);
 
+/*
+ * The pscale for a start p0 of a flow whose yield gradient is py (2
+ * tau_y/h): |p0| itself where p0 != 0, else py.  The nested route's steps
+ * double, so a root far from p0 costs a few more of them; a first step
+ * of py can land, for a nearly plastic fluid (n < 0.1) dragged by a
+ * sliding wall, 1e6 times beyond the root, where the velocity condition
+ * is too steep to solve in double precision.
+ */
+double	flow2_pscale(double p0, double py);
+
 /* the nested route alone (for cross-checks) */
 int	flow2_solve_nested(flow2_fn, void *, double p0, double th0,
 	    double pscale, double thscale, double *p, double *th,

@@ -395,7 +395,7 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	if (!isfinite(p0) || !isfinite(t0))
 		p0 = t0 = 0;
 	ts = s->tau_y + s->K * pow(g, s->n);
-	ps = fabs(p0) + 2 * ts / s->h;
+	ps = flow2_pscale(p0, 2 * ts / s->h);
 	if (!(ts > 0))
 		ts = ps = 1;
 	cx.s = s;

@@ -500,7 +500,9 @@ integrate(const struct annulus *a, long double p, long double C,
  * extremes, near a change of type (a thin sheared layer or a thin plug)
  * or in a thin or a thick annulus: Herschel-Bulkley (mode 1), and the
  * Bingham fluid alone (mode 2), whose integrals annulus.c takes in closed
- * form.
+ * form; last nearly plastic fluids, n 0.05 to 0.1, dragged by a sliding
+ * wall (mode 3), where p' is 1e3 times the slit's and the nested route's
+ * first step once landed 1e6 times beyond it.
  */
 static void
 test_independent(int mode)
@@ -511,16 +513,19 @@ test_independent(int mode)
 	double Q, eu, eq, tol, kap, u, tau, g, emax = 0;
 	int i, r, ntype[5] = { 0 };
 
-	for (i = 0; i < (mode == 2 ? 1000 : 400); i++) {
+	for (i = 0; i < (mode == 2 ? 1000 : mode == 3 ? 200 : 400); i++) {
 		a.ro = 0.005 + 0.05 * check_urand();
 		a.ri = a.ro * (0.05 + 0.94 * check_urand());
 		a.K = 0.01 + 2 * check_urand();
-		a.n = mode == 2 || i % 5 == 0 ? 1 : 0.2 + 1.8 * check_urand();
+		a.n = mode == 2 || (mode < 3 && i % 5 == 0) ? 1 : mode == 3 ?
+		    0.05 + 0.05 * check_urand() : 0.2 + 1.8 * check_urand();
 		a.tau_y = check_urand() < 0.15 ? 0 : 5000 * check_urand();
-		a.U = check_urand() < 0.3 ? 0 : (check_urand() - 0.5) *
-		    (check_urand() < 0.5 ? 0.02 : 0.4);
+		a.U = check_urand() < (mode == 3 ? 0 : 0.3) ? 0 :
+		    (check_urand() - 0.5) * (check_urand() < 0.5 ? 0.02 : 0.4);
+		if (mode == 3 && a.U == 0)
+			a.U = 0.1;
 		Q = rand_Q(4);
-		if (mode > 0 && i % 2 == 0) {
+		if ((mode == 1 || mode == 2) && i % 2 == 0) {
 			/* the extremes: a tiny flow (a thin sheared layer
 			 * beside a wide plug), a huge one (a thin plug), a
 			 * thin or a thick annulus */
@@ -578,12 +583,14 @@ test_independent(int mode)
 		CHECK_NEAR(g, (double)gam_t(0.7 * a.ri + 0.3 * a.ro),
 		    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
 	}
-	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
+	CHECK(ntype[1] && ntype[2] && ntype[3] && (mode == 3 ||
+	    ntype[4]));
 	printf("annulus, %s, independent integration: largest relative "
 	    "residual %.2g (types %d %d %d %d)\n", mode == 0 ? "Herschel-"
 	    "Bulkley and Bingham" : mode == 1 ? "Herschel-Bulkley at the "
-	    "extremes" : "Bingham at the extremes", emax, ntype[1], ntype[2],
-	    ntype[3], ntype[4]);
+	    "extremes" : mode == 2 ? "Bingham at the extremes" : "n 0.05 to "
+	    "0.1, a sliding wall", emax, ntype[1], ntype[2], ntype[3],
+	    ntype[4]);
 }
 
 /*
@@ -805,5 +812,6 @@ main(int argc, char **argv)
 	/* last, so that the cases above see the random numbers they did */
 	test_independent(1);
 	test_independent(2);
+	test_independent(3);
 	return check_report(argv[0]);
 }
