@@ -47,8 +47,9 @@ int	flow2_solve(flow2_fn, void *, double p0, double th0, double pscale,
 	    double thscale, double *p, double *th, struct flow2_eval *ev);
 
 /*
- * The pscale for a start p0 of a flow whose yield gradient is py (2
- * tau_y/h): |p0| itself where p0 != 0, else py.  The nested route's steps
+ * The pscale for a start p0: |p0| itself where p0 != 0, else py, the
+ * gradient that the flow's stress scale makes across the gap (2 (tau_y +
+ * K gamma^n)/h, the old pscale beside |p0|).  The nested route's steps
  * double, so a root far from p0 costs a few more of them; a first step
  * of py can land, for a nearly plastic fluid (n < 0.1) dragged by a
  * sliding wall, 1e6 times beyond the root, where the velocity condition
