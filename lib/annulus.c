@@ -327,14 +327,14 @@ rules(struct annulus *a)
 
 /*
  * The Bernstein ellipse parameter of the point zr + i zi for [a, b]
- * (only as far as the rules need it: beyond 2 |w| > 2e5, RHO_FAR).
+ * (only as far as the rules need it: beyond 2 |w| > 2e4, RHO_FAR).
  */
 static double
 rho(double a, double b, double zr, double zi)
 {
 	double wr = (2 * zr - a - b) / (b - a), wi = 2 * zi / (b - a), ae;
 
-	if (wr * wr + wi * wi > 1e10)	/* rho > 2|w| - 1/|w| > 2e5 */
+	if (wr * wr + wi * wi > 1e8)	/* rho > 2|w| - 1/|w| > 2e4 */
 		return RHO_FAR;
 	ae = 0.5 * (sqrt((wr - 1) * (wr - 1) + wi * wi) +
 	    sqrt((wr + 1) * (wr + 1) + wi * wi));
