@@ -510,6 +510,12 @@ get_record(struct erk *e, int *warned, struct flowrec *r)
 		    "%s", num_str(r->n, b1));
 		return -1;
 	}
+	if (ann && !(r->n >= ANN_NMIN)) {
+		erk_fail(e, &par[P_N], "flow index below %g in an annulus "
+		    "(a nearly plastic fluid; the slit takes it): %s", ANN_NMIN,
+		    num_str(r->n, b1));
+		return -1;
+	}
 	if (!ann && !*warned && r->g1 > 0.1 * r->g2) {
 		warnx("line %ld: h/b = %s > 0.1: the slit model needs h << b "
 		    "(said once)", erk_line(e), num_str(r->g1 / r->g2, b1));

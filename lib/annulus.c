@@ -269,7 +269,7 @@ static int
 bad_ann(const struct annulus *a)
 {
 	return !(isfinite(a->U) && a->tau_y >= 0 && isfinite(a->tau_y) &&
-	    a->K > 0 && isfinite(a->K) && a->n >= 1e-3 && a->n <= 1e3 &&
+	    a->K > 0 && isfinite(a->K) && a->n >= ANN_NMIN && a->n <= 1e3 &&
 	    a->ri > 0 && a->ro > a->ri && isfinite(a->ro));
 }
 
@@ -604,6 +604,12 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	gl_r_rule(g, a, b, k, &W);
 	gl_r_rule(g, a, m, k, &H);
 	gl_r_rule(g, m, b, k, &H);
+	if (!(isfinite(W.I0) && isfinite(W.J) && isfinite(H.sI0) &&
+	    isfinite(H.sJ))) {
+		/* an overflowed shear rate: fn() refuses the point */
+		acc_add(A, &H);
+		return;
+	}
 	if (tI < 0) {
 		tI = 1e-14 * H.sI0;
 		tJ = 1e-14 * H.sJ;
@@ -893,15 +899,17 @@ fn(double p, double th, struct flow2_eval *ev, void *v)
 	 * tau_y sqrt(2 |dI/dp'| dI/dC) (d gamma/d tau >= 0 everywhere)
 	 */
 	ev->s1 = fabs(a->U) + A.sI0 + fabs(A.dI0[0] * p) + fabs(A.dI0[1] * C) +
-	    a->tau_y * sqrt(2 * fabs(A.dI0[0] * A.dI0[1]));
+	    a->tau_y * sqrt(2 * fabs(A.dI0[0])) * sqrt(fabs(A.dI0[1]));
 	ev->s2 = fabs(cx->Q) + PI * (A2 * fabs(a->U) + A.sJ) + PI *
 	    (fabs(A.dJ[0] * p) + fabs(A.dJ[1] * C) + a->tau_y * sqrt(2 *
-	    fabs(A.dJ[0] * A.dJ[1])));
+	    fabs(A.dJ[0])) * sqrt(fabs(A.dJ[1])));
 	if (!(ev->s1 > 0))
 		ev->s1 = DBL_MIN;
 	if (!(ev->s2 > 0))
 		ev->s2 = DBL_MIN;
-	return isfinite(ev->F1) && isfinite(ev->F2) ? 0 : -1;
+	/* a scale that overflowed would make any residual 0 */
+	return isfinite(ev->F1) && isfinite(ev->F2) && isfinite(ev->s1) &&
+	    isfinite(ev->s2) ? 0 : -1;
 }
 
 static double

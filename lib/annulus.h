@@ -39,6 +39,10 @@
 #include "slit.h"
 
 #define ANN_NRULES	5
+/* the least flow index of an annulus: below it the shear rate, a power
+ * 1/n of the stress, is a spike that the quadrature chases through
+ * thousands of evaluations, and the solver is tested down to here */
+#define ANN_NMIN	0.05
 
 /* quadrature rules for one n (filled on first use) */
 struct ann_rules {

@@ -500,9 +500,9 @@ integrate(const struct annulus *a, long double p, long double C,
  * extremes, near a change of type (a thin sheared layer or a thin plug)
  * or in a thin or a thick annulus: Herschel-Bulkley (mode 1), and the
  * Bingham fluid alone (mode 2), whose integrals annulus.c takes in closed
- * form; last nearly plastic fluids, n 0.05 to 0.1, dragged by a sliding
- * wall (mode 3), where p' is 1e3 times the slit's and the nested route's
- * first step once landed 1e6 times beyond it.
+ * form; last nearly plastic fluids, n 0.05 to 0.1, most dragged by a
+ * sliding wall (mode 3), where p' can be 1e3 times the slit's and the
+ * nested route's first step once landed 1e6 times beyond it.
  */
 static void
 test_independent(int mode)
@@ -513,7 +513,7 @@ test_independent(int mode)
 	double Q, eu, eq, tol, kap, u, tau, g, emax = 0;
 	int i, r, ntype[5] = { 0 };
 
-	for (i = 0; i < (mode == 2 ? 1000 : mode == 3 ? 200 : 400); i++) {
+	for (i = 0; i < (mode == 2 ? 1000 : mode == 3 ? 300 : 400); i++) {
 		a.ro = 0.005 + 0.05 * check_urand();
 		a.ri = a.ro * (0.05 + 0.94 * check_urand());
 		a.K = 0.01 + 2 * check_urand();
@@ -522,8 +522,9 @@ test_independent(int mode)
 		a.tau_y = check_urand() < 0.15 ? 0 : 5000 * check_urand();
 		a.U = check_urand() < (mode == 3 ? 0 : 0.3) ? 0 :
 		    (check_urand() - 0.5) * (check_urand() < 0.5 ? 0.02 : 0.4);
-		if (mode == 3 && a.U == 0)
-			a.U = 0.1;
+		if (mode == 3)
+			/* a sliding wall, or fixed walls for every third */
+			a.U = i % 3 == 2 ? 0 : a.U != 0 ? a.U : 0.1;
 		Q = rand_Q(4);
 		if ((mode == 1 || mode == 2) && i % 2 == 0) {
 			/* the extremes: a tiny flow (a thin sheared layer
@@ -589,8 +590,48 @@ test_independent(int mode)
 	    "residual %.2g (types %d %d %d %d)\n", mode == 0 ? "Herschel-"
 	    "Bulkley and Bingham" : mode == 1 ? "Herschel-Bulkley at the "
 	    "extremes" : mode == 2 ? "Bingham at the extremes" : "n 0.05 to "
-	    "0.1, a sliding wall", emax, ntype[1], ntype[2], ntype[3],
+	    "0.1", emax, ntype[1], ntype[2], ntype[3],
 	    ntype[4]);
+}
+
+/*
+ * Thick annuli of nearly plastic fluids with fixed walls, where the
+ * residual's scale, tau_y sqrt(2 |dI/dp'| |dI/dC|), overflowed and made
+ * every residual 0: p' = 1e12 was accepted (the flow of the solution
+ * against the independent integration).
+ */
+static void
+test_scale_overflow(void)
+{
+	static const double cases[][7] = {	/* Q, U, tau_y, K, n, ri, ro */
+		{ 0.000993424, 0, 4141.71, 1.463, 0.05583, 0.0011072,
+		  0.0108612 },
+		{ 7.68431e-05, 0, 4809.56, 0.1516, 0.05808, 0.00118954,
+		  0.0133535 },
+		{ 1.96618e-07, 0, 4406.69, 1.158, 0.05547, 0.00374748,
+		  0.044771 },
+	};
+	static struct annulus a;
+	struct annulus_state st;
+	long double uro, Qi, S;
+	size_t i;
+
+	for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
+		a.U = cases[i][1];
+		a.tau_y = cases[i][2];
+		a.K = cases[i][3];
+		a.n = cases[i][4];
+		a.ri = cases[i][5];
+		a.ro = cases[i][6];
+		if (annulus_dpdx(&a, cases[i][0], &st) != SLIT_OK) {
+			CHECK_MSG(0, "case %zu: no solution", i);
+			continue;
+		}
+		integrate(&a, st.dpdx, st.C, &uro, &Qi, &S);
+		CHECK_MSG(fabsl(Qi / cases[i][0] - 1) < 1e-9 && fabsl(uro) <
+		    1e-9L * S, "case %zu: p' %g, Q %Lg of %g, u(ro) %Lg",
+		    i, st.dpdx, Qi, cases[i][0], uro);
+	}
 }
 
 /*
@@ -746,6 +787,10 @@ test_refused(void)
 	CHECK(annulus_dpdx(&a, 1e-6, &st) == SLIT_EDOMAIN);
 	a.n = -1;
 	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	a.n = 0.9999 * ANN_NMIN;	/* a nearly plastic fluid */
+	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
+	a.n = ANN_NMIN;
+	CHECK(annulus_check(&a) == SLIT_OK);
 	a.n = 1;
 	a.K = 0;
 	CHECK(annulus_check(&a) == SLIT_EDOMAIN);
@@ -813,5 +858,6 @@ main(int argc, char **argv)
 	test_independent(1);
 	test_independent(2);
 	test_independent(3);
+	test_scale_overflow();
 	return check_report(argv[0]);
 }
