@@ -226,12 +226,13 @@ static void	int_sigma(const struct geo *, int, double, double, double,
 		    double *);
 static void	gl_r_rule(const struct geo *, double, double, int,
 		    struct acc *);
-static void	acc_add(struct acc *, const struct acc *);
+static void	acc_add(struct acc *, const struct acc *, double);
 static void	gl_r(const struct geo *, double, double, struct acc *, int,
 		    double, double);
 static int	near_r(const struct geo *, double, double, double *,
 		    double *);
 static int	pick_from(double, const double *);
+static int	rule_max(int, int);
 static void	layer(const struct geo *, int, double, double, double, int,
 		    struct acc *);
 static void	wall_sigma(const struct geo *, int, double, double, double,
@@ -353,6 +354,13 @@ pick(double r)
 	return pick_from(r, pick_need);
 }
 
+/* the rule that meets two needs: the larger, or -1 (split) if either is */
+static int
+rule_max(int k, int k0)
+{
+	return k < 0 || k0 < 0 ? -1 : k > k0 ? k : k0;
+}
+
 /* the first rule k whose need[k] r reaches, or -1 */
 static int
 pick_from(double r, const double *need)
@@ -423,15 +431,11 @@ gl_sigma(const struct geo *g, int outer, double s, double a, double b,
     double *v, int depth)
 {
 	double h, t, wt;
-	int k, k0, i;
+	int k, i;
 
 	/* the branch point of 1/S, and the zero of (t/K)^c at t = 0 */
-	k = pick(rho(a, b, g->zr, g->zi));
-	k0 = pick_from(rho(a, b, 0, 0), g->ru->zero);
-	if (k >= 0 && k0 > k)
-		k = k0;
-	else if (k0 < 0)
-		k = -1;
+	k = rule_max(pick(rho(a, b, g->zr, g->zi)), pick_from(rho(a, b, 0, 0),
+	    g->ru->zero));
 	if (k < 0 && depth < MAXDEPTH) {
 		gl_sigma(g, outer, s, a, 0.5 * (a + b), v, depth + 1);
 		gl_sigma(g, outer, s, 0.5 * (a + b), b, v, depth + 1);
@@ -550,17 +554,18 @@ gl_r_rule(const struct geo *g, double a, double b, int k, struct acc *A)
 	}
 }
 
+/* A += sgn B (sgn = 1 or -1); the magnitudes sI0, sJ always add */
 static void
-acc_add(struct acc *A, const struct acc *B)
+acc_add(struct acc *A, const struct acc *B, double sgn)
 {
-	A->I0 += B->I0;
-	A->J += B->J;
+	A->I0 += sgn * B->I0;
+	A->J += sgn * B->J;
 	A->sI0 += B->sI0;
 	A->sJ += B->sJ;
-	A->dI0[0] += B->dI0[0];
-	A->dI0[1] += B->dI0[1];
-	A->dJ[0] += B->dJ[0];
-	A->dJ[1] += B->dJ[1];
+	A->dI0[0] += sgn * B->dI0[0];
+	A->dI0[1] += sgn * B->dI0[1];
+	A->dJ[0] += sgn * B->dJ[0];
+	A->dJ[1] += sgn * B->dJ[1];
 }
 
 /*
@@ -578,15 +583,10 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 {
 	double rr, r0, m, nI, nJ;
 	struct acc W, H;
-	int k, k0;
+	int k;
 
 	near_r(g, a, b, &rr, &r0);
-	k = pick_from(rr, g->ru->zero);
-	k0 = pick_from(r0, g->ru->pole);
-	if (k >= 0 && k0 > k)
-		k = k0;
-	else if (k0 < 0)
-		k = -1;
+	k = rule_max(pick_from(rr, g->ru->zero), pick_from(r0, g->ru->pole));
 	m = 0.5 * (a + b);
 	if (k < 0 && depth < MAXDEPTH) {
 		gl_r(g, a, m, A, depth + 1, tI, tJ);
@@ -607,7 +607,7 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	if (!(isfinite(W.I0) && isfinite(W.J) && isfinite(H.sI0) &&
 	    isfinite(H.sJ))) {
 		/* an overflowed shear rate: fn() refuses the point */
-		acc_add(A, &H);
+		acc_add(A, &H, 1);
 		return;
 	}
 	if (tI < 0) {
@@ -623,7 +623,7 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	    fabs(H.dJ[1] * g->C));
 	if ((fabs(W.I0 - H.I0) <= fmax(tI, nI) && fabs(W.J - H.J) <=
 	    fmax(tJ, nJ)) || depth >= MAXDEPTH) {
-		acc_add(A, &H);
+		acc_add(A, &H, 1);
 		return;
 	}
 	gl_r(g, a, m, A, depth + 1, 0.5 * tI, 0.5 * tJ);
@@ -693,14 +693,7 @@ layer(const struct geo *g, int outer, double ra, double rb, double e,
 		wall_sigma(g, outer, s, far, sgn, A);
 		acc_zero(&B);
 		wall_sigma(g, outer, s, near, sgn, &B);
-		A->I0 -= B.I0;
-		A->J -= B.J;
-		A->sI0 += B.sI0;
-		A->sJ += B.sJ;
-		A->dI0[0] -= B.dI0[0];
-		A->dI0[1] -= B.dI0[1];
-		A->dJ[0] -= B.dJ[0];
-		A->dJ[1] -= B.dJ[1];
+		acc_add(A, &B, -1);
 		return;
 	}
 	gl_r(g, ra, rb, A, 0, -1, -1);
