@@ -594,6 +594,19 @@ test_independent(int mode)
 	    ntype[4]);
 }
 
+/* an annulus's fluid, geometry and wall speed */
+static void
+ann_set(struct annulus *a, double n, double ri, double ro, double K,
+    double tau_y, double U)
+{
+	a->n = n;
+	a->ri = ri;
+	a->ro = ro;
+	a->K = K;
+	a->tau_y = tau_y;
+	a->U = U;
+}
+
 /*
  * Thick annuli of nearly plastic fluids with fixed walls, where the
  * residual's scale, tau_y sqrt(2 |dI/dp'| |dI/dC|), overflowed and made
@@ -617,12 +630,9 @@ test_scale_overflow(void)
 	size_t i;
 
 	for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
-		a.U = cases[i][1];
-		a.tau_y = cases[i][2];
-		a.K = cases[i][3];
-		a.n = cases[i][4];
-		a.ri = cases[i][5];
-		a.ro = cases[i][6];
+		ann_set(&a, cases[i][4], cases[i][5],
+	    cases[i][6], cases[i][3],
+	    cases[i][2], cases[i][1]);
 		if (annulus_dpdx(&a, cases[i][0], &st) != SLIT_OK) {
 			CHECK_MSG(0, "case %zu: no solution", i);
 			continue;
@@ -707,12 +717,9 @@ test_roundtrips(void)
 	 * p' is the rounding's (shear rates of 1e40 /s), and it crossed Q
 	 * at K = 2.7e-15; only the true K fits
 	 */
-	a.n = 0.32254104953533524;
-	a.ri = 0.048659093032469916;
-	a.ro = 0.053638353169868584;
-	a.K = 1.342587111218591;
-	a.tau_y = 4766.8393768064461;
-	a.U = 0.021534025939536669;
+	ann_set(&a, 0.32254104953533524, 0.048659093032469916,
+	    0.053638353169868584, 1.342587111218591,
+	    4766.8393768064461, 0.021534025939536669);
 	Q = 4.1223064551637425e-07;
 	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 	w = a;
@@ -724,23 +731,17 @@ test_roundtrips(void)
 	 * 4): both roots are found, the least is the true one.  And tau_y
 	 * likewise between two points of its grid (factors of 2).
 	 */
-	a.n = 0.35481058664378273;
-	a.ri = 0.027893046673645956;
-	a.ro = 0.051473431981389144;
-	a.K = 0.96871502391934161;
-	a.tau_y = 725.87295469170101;
-	a.U = -0.021338798732654565;
+	ann_set(&a, 0.35481058664378273, 0.027893046673645956,
+	    0.051473431981389144, 0.96871502391934161,
+	    725.87295469170101, -0.021338798732654565);
 	Q = -2.0508976459639834e-05;
 	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 	w = a;
 	CHECK(annulus_solve_K(&w, Q, st.dpdx, &x, &st2) == SLIT_ENOTUNIQUE);
 	CHECK_NEAR(x, a.K, 1e-9);
-	a.n = 1.4248104697208899;
-	a.ri = 0.022658955569752972;
-	a.ro = 0.026972466177294249;
-	a.K = 1.1759837044617085;
-	a.tau_y = 712.52334197634991;
-	a.U = 0.020064469866950287;
+	ann_set(&a, 1.4248104697208899, 0.022658955569752972,
+	    0.026972466177294249, 1.1759837044617085,
+	    712.52334197634991, 0.020064469866950287);
 	Q = 7.5794376746334251e-07;
 	CHECK(annulus_dpdx(&a, Q, &st) == SLIT_OK);
 	w = a;
