@@ -746,7 +746,9 @@ bingham_annulus(const struct annulus *a, double Q, double gw,
 	static struct annulus b;	/* keeps its quadrature rules */
 	struct annulus_state st;
 	struct hb_slit hs;
-	double pb, p0, C0;
+	struct slit s;
+	struct slit_state ss;
+	double p0, C0;
 
 	b.U = a->U;
 	b.tau_y = a->tau_y;
@@ -766,9 +768,10 @@ bingham_annulus(const struct annulus *a, double Q, double gw,
 	C0 = hb->C;
 	if (isfinite(ps) && ps != 0 && fabs(hb->dpdx / ps - 1) < 0.01) {
 		annulus_slit(&b, &hs);
-		pb = bingham_slit(&hs, Q, gw);
-		if (isfinite(pb) && hb->dpdx != 0) {
-			p0 = pb * (hb->dpdx / ps);
+		hb_bingham_slit(&hs, b.K, &s);
+		if (slit_dpdx_start(&s, Q, &ss) == SLIT_OK &&
+		    isfinite(ss.dpdx) && hb->dpdx != 0) {
+			p0 = ss.dpdx * (hb->dpdx / ps);
 			C0 = hb->C * (p0 / hb->dpdx);
 		}
 	}

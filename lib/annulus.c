@@ -61,6 +61,11 @@ static const int sizes[ANN_NRULES] = { 4, 6, 8, 12, 16 };
 /* pick()'s rho for each rule: exp(16.5/m) */
 static const double pick_need[ANN_NRULES] = { 61.87, 15.64, 7.87, 3.96,
 	2.80 };
+/* the Gauss-Jacobi rules from an edge, and their rho (the same rule): 2
+ * and 3 nodes serve a thin layer whose branch point is far */
+static const int gj_sizes[ANN_NGJ] = { 2, 3, 4, 6, 8, 12, 16 };
+static const double gj_need[ANN_NGJ] = { 3827, 244.7, 61.87, 15.64, 7.87,
+	3.96, 2.80 };
 
 /*
  * The least rho at which m-point Gauss-Legendre (m = 4, 6, 8, 12, 16)
@@ -231,7 +236,7 @@ static void	gl_r(const struct geo *, double, double, struct acc *, int,
 		    double, double);
 static int	near_r(const struct geo *, double, double, double *,
 		    double *);
-static int	pick_from(double, const double *);
+static int	pick_from(double, const double *, int);
 static int	rule_max(int, int);
 static void	layer(const struct geo *, int, double, double, double, int,
 		    struct acc *);
@@ -298,9 +303,9 @@ static const double (*gj(struct ann_rules *ru, int k))[2]
 	int i;
 
 	if (!(ru->ready & (1u << k))) {
-		if (quad_gauss_jacobi(sizes[k], ru->c, x, w) != 0)
+		if (quad_gauss_jacobi(gj_sizes[k], ru->c, x, w) != 0)
 			return NULL;
-		for (i = 0; i < sizes[k]; i++) {
+		for (i = 0; i < gj_sizes[k]; i++) {
 			ru->gj[k][i][0] = x[i];
 			ru->gj[k][i][1] = w[i];
 		}
@@ -322,8 +327,8 @@ rules(struct annulus *a)
 	    c, a->rules.pole);
 	order_rules(zero_tab, (int)(sizeof(zero_tab) / sizeof(zero_tab[0])),
 	    c, a->rules.zero);
-	/* the smallest rule now, so that a bad n shows at once */
-	return quad_gauss_jacobi(sizes[0], c, x, w);
+	/* a rule now, so that a bad n shows at once */
+	return quad_gauss_jacobi(4, c, x, w);
 }
 
 /*
@@ -351,7 +356,7 @@ rho(double a, double b, double zr, double zi)
 static int
 pick(double r)
 {
-	return pick_from(r, pick_need);
+	return pick_from(r, pick_need, ANN_NRULES);
 }
 
 /* the rule that meets two needs: the larger, or -1 (split) if either is */
@@ -361,13 +366,13 @@ rule_max(int k, int k0)
 	return k < 0 || k0 < 0 ? -1 : k > k0 ? k : k0;
 }
 
-/* the first rule k whose need[k] r reaches, or -1 */
+/* the first rule k < n whose need[k] r reaches, or -1 */
 static int
-pick_from(double r, const double *need)
+pick_from(double r, const double *need, int n)
 {
 	int k;
 
-	for (k = 0; k < ANN_NRULES; k++)
+	for (k = 0; k < n; k++)
 		if (r >= need[k])
 			return k;
 	return -1;
@@ -435,7 +440,7 @@ gl_sigma(const struct geo *g, int outer, double s, double a, double b,
 
 	/* the branch point of 1/S, and the zero of (t/K)^c at t = 0 */
 	k = rule_max(pick(rho(a, b, g->zr, g->zi)), pick_from(rho(a, b, 0, 0),
-	    g->ru->zero));
+	    g->ru->zero, ANN_NRULES));
 	if (k < 0 && depth < MAXDEPTH) {
 		gl_sigma(g, outer, s, a, 0.5 * (a + b), v, depth + 1);
 		gl_sigma(g, outer, s, 0.5 * (a + b), b, v, depth + 1);
@@ -469,16 +474,17 @@ int_sigma(const struct geo *g, int outer, double s, double L, double FL,
 		v[i] = 0;
 	if (!(L > 0))
 		return;
-	for (n = 0; (k = pick(rho(0, d, g->zr, g->zi))) < 0 && n < 60; n++)
+	for (n = 0; (k = pick_from(rho(0, d, g->zr, g->zi), gj_need,
+	    ANN_NGJ)) < 0 && n < 60; n++)
 		d *= 0.25;
 	if (k < 0)
-		k = ANN_NRULES - 1;
+		k = ANN_NGJ - 1;
 	f = (d == L ? FL : pw(d / g->K, g->c)) * d;
 	if ((rule = gj(g->ru, k)) == NULL) {
 		v[0] = NAN;
 		return;
 	}
-	for (i = 0; i < sizes[k]; i++) {
+	for (i = 0; i < gj_sizes[k]; i++) {
 		t = d * rule[i][0];
 		sig_node(g, outer, t, f * rule[i][1], s, v);
 	}
@@ -586,7 +592,8 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	int k;
 
 	near_r(g, a, b, &rr, &r0);
-	k = rule_max(pick_from(rr, g->ru->zero), pick_from(r0, g->ru->pole));
+	k = rule_max(pick_from(rr, g->ru->zero, ANN_NRULES), pick_from(r0,
+	    g->ru->pole, ANN_NRULES));
 	m = 0.5 * (a + b);
 	if (k < 0 && depth < MAXDEPTH) {
 		gl_r(g, a, m, A, depth + 1, tI, tJ);
@@ -743,12 +750,22 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
 /* g1(u) and g2(u), u > -1, to the rounding, and ln(1 + u): near 0 by
  * z = u/(2 + u), ln(1 + u) = 2 atanh z = 2(z + z^3/3 + z^5/5 + ...),
  * which makes them 2z^2/(1 - z) - 2S and 2z^3/(1 - z)^2 + 2S,
- * S = z^3/3 + z^5/5 + ..., each a sum of terms of one sign */
+ * S = z^3/3 + z^5/5 + ..., each a sum of terms of one sign.  S to the
+ * term z^(2m+1)/(2m+1), with m the least for which the first term left
+ * out is below 1e-17 of the first, z^2 <= lim[m - 1]: lim[m - 1] =
+ * (1e-17 (2m + 3)/3)^(1/m), rounded down; Horner from the smallest. */
 static void
 u_log1p(double u, double *g1, double *g2, double *l)
 {
-	double z, z2, t, d, sum = 0;
-	int k;
+	static const double lim[17] = { 1.6e-17, 4.8e-9, 3.1e-6, 7.7e-5,
+	    5.3e-4, 1.9e-3, 4.7e-3, 9.4e-3, 1.6e-2, 2.44e-2, 3.45e-2,
+	    4.6e-2, 5.86e-2, 7.21e-2, 8.63e-2, 0.1009, 0.1159 };
+	static const double odd[18] = { 1, 1.0 / 3, 1.0 / 5, 1.0 / 7,
+	    1.0 / 9, 1.0 / 11, 1.0 / 13, 1.0 / 15, 1.0 / 17, 1.0 / 19,
+	    1.0 / 21, 1.0 / 23, 1.0 / 25, 1.0 / 27, 1.0 / 29, 1.0 / 31,
+	    1.0 / 33, 1.0 / 35 };
+	double z, z2, q, sum;
+	int m, k;
 
 	if (u > 1 || u < -0.5) {
 		*l = log1p(u);
@@ -756,16 +773,14 @@ u_log1p(double u, double *g1, double *g2, double *l)
 		*g2 = *l - u + 0.5 * u * u;
 		return;
 	}
-	z = u / (2 + u);
+	z = u / (2 + u);	/* |z| <= 1/3: z^2 <= lim[16] */
 	z2 = z * z;
-	t = z * z2;
-	for (k = 3; k < 80; k += 2) {
-		d = t / k;
-		sum += d;
-		if (fabs(d) <= 1e-17 * fabs(z * z2))
-			break;
-		t *= z2;
-	}
+	for (m = 1; m < 17 && z2 > lim[m - 1]; m++)
+		;
+	q = odd[m];
+	for (k = m - 1; k >= 1; k--)
+		q = q * z2 + odd[k];
+	sum = z * z2 * q;
 	*g1 = 2 * z2 / (1 - z) - 2 * sum;
 	*g2 = 2 * z * z2 / ((1 - z) * (1 - z)) + 2 * sum;
 	*l = 2 * (z + sum);

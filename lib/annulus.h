@@ -38,7 +38,8 @@
 #include "hb.h"
 #include "slit.h"
 
-#define ANN_NRULES	5
+#define ANN_NRULES	5	/* Gauss-Legendre rules: 4 to 16 nodes */
+#define ANN_NGJ		7	/* Gauss-Jacobi rules: 2 to 16 nodes */
 /* the least flow index of an annulus: below it the shear rate, a power
  * 1/n of the stress, is a spike that the quadrature chases through
  * thousands of evaluations, and the solver is tested down to here */
@@ -48,7 +49,7 @@
 struct ann_rules {
 	double c;		/* 1/n of the rules; 0 before the first use */
 	unsigned ready;		/* which of gj[] are made */
-	double gj[ANN_NRULES][16][2];	/* Gauss-Jacobi x^c on [0, 1] */
+	double gj[ANN_NGJ][16][2];	/* Gauss-Jacobi x^c on [0, 1] */
 	double pole[ANN_NRULES];	/* the least rho of each Gauss-Legendre
 					   rule for a pole of order c, */
 	double zero[ANN_NRULES];	/* and for a zero of order c */

@@ -348,6 +348,47 @@ mkstate(const struct hb_slit *s, double p, double t0, struct hb_state *st)
 	    (m * p) : 0;
 }
 
+/*
+ * Fixed walls (U = 0): the stress is p'(h/2 - y) and Q(p') the closed
+ * form of PHYSICS.md section 7 (for Q > 0; Q < 0 is its mirror): with
+ * H = h/2, p'_y = tau_y/H, e = p' - p'_y, s0 = tau_y/p' and the sheared
+ * layer y1 = H - s0 = H e/p',
+ *   |Q| = (2b/(c + 1)) (p'/K)^c y1^(c+1) (s0 + k y1),   k = (c+1)/(c+2).
+ * ln Q is nearly linear in x = ln e, its slope
+ *   d ln Q/dx = c + s0/H - (1 - k) s0 y1/(H (s0 + k y1))
+ * between c (the power law, s0 = 0) and c + 1 (at the yield), so Newton
+ * in x converges from the power law's e, until ln Q is right to its
+ * rounding.  *p, or -1 if it does not converge.
+ */
+static int
+fixed_walls(const struct hb_slit *s, double Q, double *p)
+{
+	double c = 1 / s->n, k = (c + 1) / (c + 2), H = 0.5 * s->h, q = fabs(Q),
+	    py = s->tau_y / H, lq, e, pp, s0, y1, a, l1, l2, x;
+	int it;
+
+	lq = log(q * (c + 1) / (2 * s->b));
+	/* the power law: |Q| = (2b/(c + 2)) (e/K)^c H^(c+2) */
+	e = s->K * pow(q * (c + 2) / (2 * s->b * H * H), s->n) / H;
+	for (it = 0; it < 60 && e > 0 && isfinite(e); it++) {
+		pp = py + e;
+		s0 = s->tau_y / pp;
+		y1 = H * e / pp;
+		a = s0 + k * y1;
+		l1 = c * log(pp * y1 / s->K);
+		l2 = log(y1 * a);
+		x = (l1 + l2 - lq) / (c + s0 / H - (1 - k) * s0 * y1 / (H *
+		    a));
+		e *= exp(-x);
+		if (fabs(l1 + l2 - lq) <= 8 * DBL_EPSILON * (fabs(l1) +
+		    fabs(l2) + fabs(lq)) || fabs(x) <= 1e-15) {
+			*p = Q < 0 ? -(py + e) : py + e;
+			return isfinite(*p) ? 0 : -1;
+		}
+	}
+	return -1;
+}
+
 int
 hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 {
@@ -363,12 +404,28 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 		no_flow(s, NAN, st);
 		return SLIT_OK;
 	}
+	cx.s = s;
+	cx.c = 1 / s->n;
+	cx.Q = Q;
+	/* (n = 1 is the Bingham slit, the start below, exact) */
+	if (s->U == 0 && s->n != 1 && fixed_walls(s, Q, &p) == 0 &&
+	    fn(p, 0.5 * p * s->h, &ev, &cx) == 0 &&
+	    flow2_resid(&ev) <= TOL_OK) {
+		/* verified; then one Newton step on F2 along tau(0) = p'h/2
+		 * (as flow2_solve() takes its last), which F2's own rounding
+		 * leaves closer to the root than that of ln Q for c << 1 */
+		t = -ev.F2 / (ev.J[1][0] + 0.5 * s->h * ev.J[1][1]);
+		if (fabs(t) <= 1e-9 * fabs(p))
+			p += t;
+		mkstate(s, p, 0.5 * p * s->h, st);
+		return SLIT_OK;
+	}
 	/* the start: the Bingham slit at the nominal shear rate */
 	S = 0.5 * s->b * s->h * s->U;
 	g = 6 * fabs(Q - S) / (s->b * s->h * s->h) + fabs(s->U) / s->h;
 	hb_bingham_slit(s, hb_eta_equiv(s->K, s->n, g), &bs);
 	p0 = t0 = NAN;
-	if (slit_dpdx(&bs, Q, &bst) == SLIT_OK) {
+	if (slit_dpdx_start(&bs, Q, &bst) == SLIT_OK) {
 		p0 = bst.dpdx;
 		t0 = bst.tau_w0;
 		/* once more at that flow's own wall shear rate (the
@@ -381,7 +438,7 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 		if (v > 0 && s->n != 1) {
 			bs.eta = hb_eta_equiv(s->K, s->n, v / bs.eta);
 			if (bs.eta > 0 && isfinite(bs.eta) &&
-			    slit_dpdx(&bs, Q, &bst) == SLIT_OK &&
+			    slit_dpdx_start(&bs, Q, &bst) == SLIT_OK &&
 			    isfinite(bst.dpdx) && isfinite(bst.tau_w0)) {
 				p0 = bst.dpdx;
 				t0 = bst.tau_w0;
@@ -398,9 +455,6 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	ps = flow2_pscale(p0, 2 * ts / s->h);
 	if (!(ts > 0))
 		ts = ps = 1;
-	cx.s = s;
-	cx.c = 1 / s->n;
-	cx.Q = Q;
 	/* the residual is that of the last evaluation, at the solution */
 	if (flow2_solve(fn, &cx, p0, t0, ps, ts, &p, &t, &ev) != FLOW2_OK ||
 	    !(flow2_resid(&ev) <= TOL_OK)) {

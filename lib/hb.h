@@ -46,11 +46,12 @@ struct hb_state {
 int	hb_check(const struct hb_slit *);
 
 /*
- * Forward: p' and the state for flow rate Q (m^3/s).  Newton on (p',
- * tau(0)) from the Bingham slit with the viscosity K gamma^(n-1) at the
- * nominal shear rate, the nested route as the fallback (flow2.h); the
- * result is verified (hb_residual() <= 1e-12).  SLIT_OK, SLIT_EDOMAIN or
- * (never expected) SLIT_ENOCONV.
+ * Forward: p' and the state for flow rate Q (m^3/s).  With fixed walls
+ * (U = 0, n != 1) Newton on the closed form in ln(p' - p'_y); otherwise,
+ * or if that fails, Newton on (p', tau(0)) from the Bingham slit with the
+ * viscosity K gamma^(n-1) at the nominal shear rate, the nested route as
+ * the fallback (flow2.h); the result is verified (hb_residual() <=
+ * 1e-12).  SLIT_OK, SLIT_EDOMAIN or (never expected) SLIT_ENOCONV.
  */
 int	hb_dpdx(const struct hb_slit *, double Q, struct hb_state *);
 

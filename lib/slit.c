@@ -629,8 +629,9 @@ slit_dpdx_brent(const struct slit *sl, double Q, struct slit_state *st)
 	return forward_brent(&pb, st);
 }
 
-int
-slit_dpdx(const struct slit *sl, double Q, struct slit_state *st)
+/* the fast path alone (verify: 0), or with its checks and fallback */
+static int
+dpdx(const struct slit *sl, double Q, struct slit_state *st, int verify)
 {
 	struct prob pb;
 
@@ -639,7 +640,25 @@ slit_dpdx(const struct slit *sl, double Q, struct slit_state *st)
 	pb.sl = sl;
 	pb.Q = Q;
 	pb.S = 0.5 * sl->b * sl->h * sl->U;
-	return forward(&pb, st);
+	if (verify)
+		return forward(&pb, st);
+	if (Q == 0 && sl->U == 0)
+		set_no_flow(sl, NAN, st);
+	else
+		forward_fast(&pb, st);
+	return SLIT_OK;
+}
+
+int
+slit_dpdx(const struct slit *sl, double Q, struct slit_state *st)
+{
+	return dpdx(sl, Q, st, 1);
+}
+
+int
+slit_dpdx_start(const struct slit *sl, double Q, struct slit_state *st)
+{
+	return dpdx(sl, Q, st, 0);
 }
 
 static void

@@ -117,6 +117,13 @@ int	slit_check(const struct slit *);
 int	slit_dpdx(const struct slit *, double Q, struct slit_state *);
 
 /*
+ * The same by the fast path alone, not verified (about half the time):
+ * a start for an iteration that verifies its own result (the
+ * Herschel-Bulkley slit, the Bingham annulus).  SLIT_OK or SLIT_EDOMAIN.
+ */
+int	slit_dpdx_start(const struct slit *, double Q, struct slit_state *);
+
+/*
  * The same by the general, slower route only: Brent on p' for Q(p') = Q,
  * Q(p') from slit_state_at() (monotone increasing).  The fallback of
  * slit_dpdx(), public for cross-checks.  SLIT_ENOCONV if no bracket.

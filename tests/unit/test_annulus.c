@@ -137,6 +137,68 @@ test_hb_fixed(void)
 	    "closed form\n", emax);
 }
 
+/* the same by its logarithm (no overflow of the powers for n far from 1) */
+static long double
+q_fixed_exp(long double p, long double n, long double K, long double ty,
+    long double h, long double b)
+{
+	long double H = h / 2, s0 = ty / p;
+
+	if (s0 >= H)
+		return 0;
+	return expl(logl(b * 2 * (n / (n + 1))) + logl(p / K) / n +
+	    logl(H - s0) * (n + 1) / n + logl(s0 + (H - s0) * (n + 1) /
+	    (2 * n + 1)));
+}
+
+/*
+ * The same closed form over the whole domain of n (0.001 to 1000), a
+ * yield stress from 0 to far above the wall stress of the flow, and Q
+ * made from a chosen p' in long double: p' back to 1e-13 (1 + n), the
+ * conditioning of p' in Q being at most n (d ln Q/d ln p' >= 1/n).
+ */
+static void
+test_hb_fixed_wide(void)
+{
+	static const double ns[] = { 0.001, 0.01, 0.05, 0.3, 3, 30, 1000 };
+	struct hb_slit s;
+	struct hb_state st;
+	long double p, py;
+	double e, emax = 0, Q;
+	int i, j, bad = 0, n = 0;
+
+	for (j = 0; j < (int)(sizeof(ns) / sizeof(ns[0])); j++)
+		for (i = 0; i < 2000; i++) {
+			rand_hb_slit(&s);
+			s.U = 0;
+			s.n = ns[j];
+			s.tau_y = i % 5 == 0 ? 0 : pow(10, 4 * check_urand());
+			py = 2 * (long double)s.tau_y / s.h;
+			/* p' from 1e-9 above the yield to 1e4 times it */
+			p = py + (py > 0 ? py : 1e3L) *
+			    powl(10, -9 + 13 * check_urand());
+			Q = (double)q_fixed_exp(p, s.n, s.K, s.tau_y, s.h, s.b);
+			/* (n far from 1 makes absurd flow rates of p') */
+			if (!(Q > 1e-250 && Q < 1e250))
+				continue;
+			if (i % 2)
+				Q = -Q, p = -p;
+			n++;
+			if (hb_dpdx(&s, Q, &st) != SLIT_OK) {
+				bad++;
+				continue;
+			}
+			e = fabs(st.dpdx / (double)p - 1) / (1 + s.n);
+			if (e > emax)
+				emax = e;
+		}
+	CHECK(bad == 0);
+	CHECK_MSG(emax <= 1e-13, "p' off the closed form by %g (1 + n)",
+	    emax);
+	printf("hb slit, fixed walls, n in [0.001, 1000]: %d flows, p' within "
+	    "%.2g (1 + n) of the closed form\n", n, emax);
+}
+
 /* n = 1: the equations of hb.c are those of slit.c */
 static void
 test_hb_bingham(void)
@@ -860,5 +922,6 @@ main(int argc, char **argv)
 	test_independent(2);
 	test_independent(3);
 	test_scale_overflow();
+	test_hb_fixed_wide();
 	return check_report(argv[0]);
 }
