@@ -906,18 +906,19 @@ fn(double p, double th, struct flow2_eval *ev, void *v)
 	 * |p'|r/2 + |C|/r + tau_y, the last by Cauchy-Schwarz at most
 	 * tau_y sqrt(2 |dI/dp'| dI/dC) (d gamma/d tau >= 0 everywhere)
 	 */
-	ev->s1 = fabs(a->U) + A.sI0 + fabs(A.dI0[0] * p) + fabs(A.dI0[1] * C) +
-	    a->tau_y * sqrt(2 * fabs(A.dI0[0])) * sqrt(fabs(A.dI0[1]));
-	ev->s2 = fabs(cx->Q) + PI * (A2 * fabs(a->U) + A.sJ) + PI *
-	    (fabs(A.dJ[0] * p) + fabs(A.dJ[1] * C) + a->tau_y * sqrt(2 *
-	    fabs(A.dJ[0])) * sqrt(fabs(A.dJ[1])));
+	ev->s1 = fabs(a->U) + A.sI0;
+	ev->r1 = fabs(A.dI0[0] * p) + fabs(A.dI0[1] * C) + a->tau_y *
+	    sqrt(2 * fabs(A.dI0[0])) * sqrt(fabs(A.dI0[1]));
+	ev->s2 = fabs(cx->Q) + PI * (A2 * fabs(a->U) + A.sJ);
+	ev->r2 = PI * (fabs(A.dJ[0] * p) + fabs(A.dJ[1] * C) + a->tau_y *
+	    sqrt(2 * fabs(A.dJ[0])) * sqrt(fabs(A.dJ[1])));
 	if (!(ev->s1 > 0))
 		ev->s1 = DBL_MIN;
 	if (!(ev->s2 > 0))
 		ev->s2 = DBL_MIN;
 	/* a scale that overflowed would make any residual 0 */
 	return isfinite(ev->F1) && isfinite(ev->F2) && isfinite(ev->s1) &&
-	    isfinite(ev->s2) ? 0 : -1;
+	    isfinite(ev->s2) && isfinite(ev->r1) && isfinite(ev->r2) ? 0 : -1;
 }
 
 static double

@@ -14,12 +14,14 @@
 #include "flow2.h"
 #include "roots.h"
 
-/* a residual at the level of rounding */
+/* a residual at the level of rounding (resid_round()) */
 #define RES_DONE	4e-16
-/* when Newton stalls below this, the rounding floor has been reached */
+/* when Newton stalls below this (resid_round()), the rounding floor has
+ * been reached */
 #define RES_STALL	1e-13
 /* from a point verified to this, the last Newton step is taken without
- * evaluating its end: its error is of the order of the square of this */
+ * evaluating its end (its error is of the order of the square of this),
+ * if it is small */
 #define RES_LAST	1e-12
 
 struct nest {
@@ -32,14 +34,29 @@ struct nest {
 
 static double	nest_g(double, void *);
 
-double
-flow2_resid(const struct flow2_eval *ev)
+/* max(|F1|/(s1 + w r1), |F2|/(s2 + w r2)) */
+static double
+resid_w(const struct flow2_eval *ev, double w)
 {
-	double a = fabs(ev->F1) / ev->s1, b = fabs(ev->F2) / ev->s2;
+	double a = fabs(ev->F1) / (ev->s1 + w * ev->r1), b = fabs(ev->F2) /
+	    (ev->s2 + w * ev->r2);
 
 	if (isnan(a) || isnan(b))
 		return NAN;
 	return a > b ? a : b;
+}
+
+double
+flow2_resid(const struct flow2_eval *ev)
+{
+	return resid_w(ev, FLOW2_ROUND);
+}
+
+/* the residual against all that rounding can make of it, eps (s + r) */
+static double
+resid_round(const struct flow2_eval *ev)
+{
+	return resid_w(ev, 1);
 }
 
 int
@@ -97,7 +114,8 @@ flow2_solve_th(flow2_fn fn, void *arg, double p, double th0, double thscale,
 		x = xn;
 		if (fn(p, x, &e, arg) != 0 || isnan(e.F1))
 			return FLOW2_FAIL;
-		if (e.F1 == 0 || fabs(e.F1) <= 0.5 * DBL_EPSILON * e.s1)
+		if (e.F1 == 0 || fabs(e.F1) <= 0.5 * DBL_EPSILON * (e.s1 +
+		    e.r1))
 			break;
 		if (e.F1 < 0)
 			lo = x;
@@ -124,7 +142,7 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 		goto nested;
 	r = flow2_resid(&e);
 	for (it = 0; it < 60; it++) {
-		if (r <= RES_DONE)
+		if (resid_round(&e) <= RES_DONE)
 			break;
 		det = e.J[0][0] * e.J[1][1] - e.J[0][1] * e.J[1][0];
 		if (!(isfinite(det) && det != 0))
@@ -134,8 +152,16 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 		if (!(isfinite(d0) && isfinite(d1)))
 			goto nested;
 		if (r <= RES_LAST) {
-			x0 += d0;
-			x1 += d1;
+			/* a step that is not small (at the rounding floor of
+			 * an ill-conditioned flow, noise) is taken only if
+			 * its end evaluates better */
+			if ((fabs(d0) <= 1e-8 * (fabs(x0) + pscale) &&
+			    fabs(d1) <= 1e-8 * (fabs(x1) + thscale)) ||
+			    (fn(x0 + d0, x1 + d1, &en, arg) == 0 &&
+			    flow2_resid(&en) < r && (e = en, 1))) {
+				x0 += d0;
+				x1 += d1;
+			}
 			goto done;
 		}
 		ok = 0;
@@ -143,13 +169,13 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 			if (fn(x0 + lam * d0, x1 + lam * d1, &en, arg) != 0)
 				continue;
 			rn = flow2_resid(&en);
-			if (rn < r || rn <= RES_DONE) {
+			if (rn < r || resid_round(&en) <= RES_DONE) {
 				ok = 1;
 				break;
 			}
 		}
 		if (!ok) {
-			if (r <= RES_STALL)
+			if (resid_round(&e) <= RES_STALL)
 				break;	/* the rounding floor */
 			goto nested;
 		}
@@ -161,7 +187,7 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 		    fabs(lam * d1) <= 2 * DBL_EPSILON * fabs(x1) + 1e-300)
 			break;
 	}
-	if (r <= RES_STALL) {
+	if (resid_round(&e) <= RES_STALL) {
 done:
 		*p = x0;
 		*th = x1;

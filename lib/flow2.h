@@ -16,11 +16,21 @@ struct flow2_eval {
 	double F1, F2;		/* the residuals */
 	double s1, s2;		/* their scales (> 0): sums of the magnitudes
 				   of the terms they are made of */
+	double r1, r2;		/* the errors, over eps, that the rounding of
+				   the stress itself makes in them (>= 0) */
 	double J[2][2];		/* dF1/dp, dF1/dth; dF2/dp, dF2/dth */
 };
 
 /* evaluate at (p, th); 0, or -1 when the point cannot be evaluated */
 typedef int (*flow2_fn)(double p, double th, struct flow2_eval *, void *);
+
+/*
+ * The residuals are verified to 1e-12 of s + FLOW2_ROUND r: within 1e-12
+ * of the terms they are made of, or within 64 roundings of the stress
+ * (the rounding of a stress that exceeds the yield by 1e-12 of itself
+ * can make an error far beyond the flow's own terms: r, not 1e-12 r).
+ */
+#define FLOW2_ROUND	(64 * 2.220446049250313e-16 / 1e-12)
 
 /* return codes */
 #define FLOW2_OK	0
@@ -62,7 +72,7 @@ int	flow2_solve_nested(flow2_fn, void *, double p0, double th0,
 	    double pscale, double thscale, double *p, double *th,
 	    struct flow2_eval *ev);
 
-/* max(|F1|/s1, |F2|/s2) */
+/* max(|F1|/(s1 + FLOW2_ROUND r1), |F2|/(s2 + FLOW2_ROUND r2)) */
 double	flow2_resid(const struct flow2_eval *);
 
 #endif

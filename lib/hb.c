@@ -288,9 +288,9 @@ fn(double p, double t0, struct flow2_eval *ev, void *v)
 	ev->J[1][1] = s->b * pc.dA1[1];
 	/* the rounding of p' and t0 themselves (t0 near +-tau_y with a thin
 	 * layer: the excess t0 - tau_y is a small difference) */
-	ev->s1 += fabs(ev->J[0][0] * p) + fabs(ev->J[0][1]) * (fabs(t0) +
+	ev->r1 = fabs(ev->J[0][0] * p) + fabs(ev->J[0][1]) * (fabs(t0) +
 	    s->tau_y);
-	ev->s2 += fabs(ev->J[1][0] * p) + fabs(ev->J[1][1]) * (fabs(t0) +
+	ev->r2 = fabs(ev->J[1][0] * p) + fabs(ev->J[1][1]) * (fabs(t0) +
 	    s->tau_y);
 	return 0;
 }

@@ -656,6 +656,152 @@ test_independent(int mode)
 	    ntype[4]);
 }
 
+/* ---- the slit near the yield, against an independent integration -- */
+
+static long double Ps, T0s, TYs, Ks, Ns;
+
+static long double
+gam_s(long double y)
+{
+	long double t = T0s - Ps * y, e = fabsl(t) - TYs, F;
+
+	if (e <= 0)
+		return 0;
+	F = powl(e / Ks, 1 / Ns);
+	return t > 0 ? F : -F;
+}
+
+/* u(h) and Q/b, and the integral of |gamma|, by tanh-sinh in y over the
+ * pieces between the yield surfaces of the stress t0 - p'y */
+static void
+slit_integrate(long double p, long double t0, const struct hb_slit *s,
+    long double *uh, long double *q, long double *S)
+{
+	long double bp[4], th = 1.0L / 32, t, v, x, w, c, d, y, g, tmp;
+	int nb = 0, j, k;
+
+	Ps = p;
+	T0s = t0;
+	TYs = s->tau_y;
+	Ks = s->K;
+	Ns = s->n;
+	bp[nb++] = 0;
+	if (p != 0)
+		for (j = -1; j <= 1; j += 2) {
+			y = (t0 + j * (long double)s->tau_y) / p;
+			if (y > 0 && y < s->h)
+				bp[nb++] = y;
+		}
+	if (nb == 3 && bp[1] > bp[2]) {
+		tmp = bp[1];
+		bp[1] = bp[2];
+		bp[2] = tmp;
+	}
+	bp[nb++] = s->h;
+	*uh = *q = *S = 0;
+	for (j = 0; j + 1 < nb; j++) {
+		c = (bp[j] + bp[j + 1]) / 2;
+		d = (bp[j + 1] - bp[j]) / 2;
+		for (k = -32 * 6; k <= 32 * 6; k++) {
+			t = k * th;
+			v = PIL / 2 * sinhl(t);
+			x = tanhl(v);
+			w = PIL / 2 * coshl(t) / (coshl(v) * coshl(v)) * d * th;
+			y = c + d * x;
+			if (!(y > bp[j] && y < bp[j + 1]))
+				continue;
+			g = gam_s(y);
+			*uh += w * g;
+			*q += w * g * (s->h - y);
+			*S += w * fabsl(g);
+		}
+	}
+}
+
+/*
+ * Sliding-wall slits whose stress is within a hair of the yield over
+ * much of the gap (a tiny p', a small U), n from 0.05 to 30: the flow is
+ * then fixed by a stress excess of a few roundings of the stress itself,
+ * and the solution must satisfy the two conditions, integrated
+ * independently, within 1e-12 of their terms or 128 roundings of the
+ * stress (twice the library's claim, FLOW2_ROUND; the sensitivity to a
+ * rounding of tau(0) and of p' by this test's own differences), and a
+ * sliding wall never gives a plug across the gap.  The old scale took
+ * 1e-12 of that sensitivity instead: an n = 3 flow whose velocity
+ * condition was 47 % off passed, and one here came out as no flow.
+ */
+static void
+test_hb_near_yield(void)
+{
+	static const double ns[] = { 0.05, 0.5, 3, 30 };
+	struct hb_slit s;
+	struct hb_state st;
+	long double uh, q, S, u2, q2, u3, q3, d0, dp;
+	double Q, eu, eq, ku, kq, emax = 0;
+	int i, j, r, bad = 0;
+
+	for (j = 0; j < 4; j++)
+		for (i = 0; i < 300; i++) {
+			s.n = ns[j];
+			Q = (check_urand() < 0.8 ? 1 : -1) * pow(10, -9 + 6 *
+			    check_urand());
+			s.U = (check_urand() - 0.5) * pow(10, -3 + 3 *
+			    check_urand());
+			s.tau_y = check_urand() < 0.2 ? 0 : pow(10, -1 + 5 *
+			    check_urand());
+			s.K = pow(10, -2 + 3 * check_urand());
+			s.h = pow(10, -4 + 2 * check_urand());
+			s.b = 0.1;
+			if (i == 0 && j == 2) {
+				/* the 47 % of the old scale */
+				Q = 1.36335e-08;
+				s.U = 1.91857e-05;
+				s.tau_y = 5538.94;
+				s.K = 0.05248;
+				s.h = 0.00927578;
+			}
+			r = hb_dpdx(&s, Q, &st);
+			if (r != SLIT_OK) {
+				bad++;
+				continue;
+			}
+			/* a wall that slides shears the fluid: never a
+			 * plug across the gap */
+			CHECK_MSG(st.type != SLIT_NO_FLOW, "no flow at U %g "
+			    "(n %g, tau_y %.17g, Q %.17g)", s.U, s.n, s.tau_y,
+			    Q);
+			if (st.type == SLIT_NO_FLOW)
+				continue;
+			slit_integrate(st.dpdx, st.tau_w0, &s, &uh, &q, &S);
+			d0 = 1e-15L * (fabs(st.tau_w0) + s.tau_y);
+			dp = 1e-15L * fabs(st.dpdx);
+			slit_integrate(st.dpdx, st.tau_w0 + d0, &s, &u2, &q2, &S);
+			slit_integrate(st.dpdx + dp, st.tau_w0, &s, &u3, &q3, &S);
+			slit_integrate(st.dpdx, st.tau_w0, &s, &uh, &q, &S);
+			/* the change that one rounding makes, over 1e-15 */
+			ku = (double)((fabsl(u2 - uh) + fabsl(u3 - uh)) *
+			    (DBL_EPSILON / 1e-15L));
+			kq = (double)((fabsl(q2 - q) + fabsl(q3 - q)) * s.b *
+			    (DBL_EPSILON / 1e-15L));
+			eu = (double)fabsl(uh - s.U);
+			eq = (double)fabsl(s.b * q - Q);
+			CHECK_MSG(eu <= 1e-12 * (fabs(s.U) + (double)S) + 128 *
+			    ku, "u(h) off by %g of U %g (n %g, U %.17g, tau_y "
+			    "%.17g, K %.17g, h %.17g, Q %.17g)", eu, s.U, s.n,
+			    s.U, s.tau_y, s.K, s.h, Q);
+			CHECK_MSG(eq <= 1e-12 * (fabs(Q) + 0.5 * s.b * s.h *
+			    fabs(s.U) + s.b * (double)S * s.h) + 128 * kq,
+			    "Q off by %g of %g (n %g)", eq, Q, s.n);
+			eu /= fabs(s.U) + (double)S;
+			if (eu > emax)
+				emax = eu;
+		}
+	/* (two flows at n = 30, Q against U, find no solution) */
+	CHECK(bad <= 2);
+	printf("hb slit near the yield, n 0.05 to 30, independent integration: "
+	    "u(h) within %.2g of its terms, %d not solved\n", emax, bad);
+}
+
 /* an annulus's fluid, geometry and wall speed */
 static void
 ann_set(struct annulus *a, double n, double ri, double ro, double K,
@@ -923,5 +1069,6 @@ main(int argc, char **argv)
 	test_independent(3);
 	test_scale_overflow();
 	test_hb_fixed_wide();
+	test_hb_near_yield();
 	return check_report(argv[0]);
 }
