@@ -155,10 +155,14 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 			/* a step that is not small (at the rounding floor of
 			 * an ill-conditioned flow, noise) is taken only if
 			 * its end evaluates better */
-			if ((fabs(d0) <= 1e-8 * (fabs(x0) + pscale) &&
-			    fabs(d1) <= 1e-8 * (fabs(x1) + thscale)) ||
-			    (fn(x0 + d0, x1 + d1, &en, arg) == 0 &&
-			    flow2_resid(&en) < r && (e = en, 1))) {
+			ok = fabs(d0) <= 1e-8 * (fabs(x0) + pscale) &&
+			    fabs(d1) <= 1e-8 * (fabs(x1) + thscale);
+			if (!ok && fn(x0 + d0, x1 + d1, &en, arg) == 0 &&
+			    flow2_resid(&en) < r) {
+				e = en;
+				ok = 1;
+			}
+			if (ok) {
 				x0 += d0;
 				x1 += d1;
 			}
