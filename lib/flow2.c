@@ -21,7 +21,7 @@
 #define RES_STALL	1e-13
 /* from a point verified to this, the last Newton step is taken without
  * evaluating its end (its error is of the order of the square of this),
- * if it is small */
+ * if it is small and the flow's rounding floor below this */
 #define RES_LAST	1e-12
 
 struct nest {
@@ -152,11 +152,14 @@ flow2_solve(flow2_fn fn, void *arg, double p0, double th0, double pscale,
 		if (!(isfinite(d0) && isfinite(d1)))
 			goto nested;
 		if (r <= RES_LAST) {
-			/* a step that is not small (at the rounding floor of
-			 * an ill-conditioned flow, noise) is taken only if
-			 * its end evaluates better */
+			/* a step that is not small, or one in a flow whose
+			 * rounding floor lies above 1e-12 of its terms (the
+			 * step may be noise), is taken only if its end
+			 * evaluates better */
 			ok = fabs(d0) <= 1e-8 * (fabs(x0) + pscale) &&
-			    fabs(d1) <= 1e-8 * (fabs(x1) + thscale);
+			    fabs(d1) <= 1e-8 * (fabs(x1) + thscale) &&
+			    DBL_EPSILON * e.r1 <= RES_LAST * e.s1 &&
+			    DBL_EPSILON * e.r2 <= RES_LAST * e.s2;
 			if (!ok && fn(x0 + d0, x1 + d1, &en, arg) == 0 &&
 			    flow2_resid(&en) < r) {
 				e = en;

@@ -170,13 +170,16 @@ pieces(const struct hb_slit *s, double c, double p, double t0,
     struct pieces *o)
 {
 	double h = s->h, K = s->K, ty = s->tau_y, G, z, x, v, Fp, c1, c2;
+	int uni;
 
 	c1 = c + 1;
 	c2 = c + 2;
 	o->A0 = o->A1 = o->sA0 = o->sA1 = o->g0 = o->gh = 0;
-	if (p == 0 || p * h <= 1e-9 * (fabs(t0) + ty)) {
-		/* uniform stress (or so nearly that the layers are the
-		 * uniform shear to 1e-9): the Jacobian of p' = 0 */
+	uni = p == 0 || p * h <= 1e-9 * (fabs(t0) - ty);
+	if (uni) {
+		/* uniform stress (or so nearly, against the stress's excess
+		 * over the yield, that the layers are the uniform shear to
+		 * 1e-9): the Jacobian of p' = 0 */
 		if (t0 > ty)
 			o->y1 = o->y2 = INFINITY;
 		else if (t0 < -ty)
@@ -254,7 +257,7 @@ pieces(const struct hb_slit *s, double c, double p, double t0,
 			o->g0 = -pow((-t0 - ty) / K, c);
 		}
 	}
-	if (!(p * h <= 1e-9 * (fabs(t0) + ty))) {
+	if (!uni) {
 		o->dA0[0] = (h * o->gh - o->A0) / p;
 		o->dA0[1] = (o->g0 - o->gh) / p;
 		o->dA1[0] = (h * o->A0 - 2 * o->A1) / p;
