@@ -399,7 +399,7 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	struct slit_state bst;
 	struct flow2_eval ev;
 	struct ctx cx;
-	double g, p0, t0, p, t, S, ps, ts, v;
+	double g, p0, t0, p, t, S, ps, ts, v, e1;
 
 	if (bad_hb(s) || !isfinite(Q))
 		return SLIT_EDOMAIN;
@@ -410,16 +410,20 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	cx.s = s;
 	cx.c = 1 / s->n;
 	cx.Q = Q;
-	/* (n = 1 is the Bingham slit, the start below, exact) */
-	if (s->U == 0 && s->n != 1 && fixed_walls(s, Q, &p) == 0 &&
-	    fn(p, 0.5 * p * s->h, &ev, &cx) == 0 &&
-	    flow2_resid(&ev) <= TOL_OK) {
-		/* verified; then one Newton step on F2 along tau(0) = p'h/2
-		 * (as flow2_solve() takes its last), which F2's own rounding
-		 * leaves closer to the root than that of ln Q for c << 1 */
-		t = -ev.F2 / (ev.J[1][0] + 0.5 * s->h * ev.J[1][1]);
-		if (fabs(t) <= 1e-9 * fabs(p))
-			p += t;
+	/* (n = 1 is the Bingham slit: the start below, exact) */
+	if (s->U == 0 && s->n != 1 && fixed_walls(s, Q, &p) == 0) {
+		/* ln Q is right to its rounding; if the general evaluation
+		 * agrees, one Newton step on F2 along tau(0) = p'h/2 (as
+		 * flow2_solve() takes its last), which F2's own rounding
+		 * leaves closer to the root than that of ln Q for c << 1.
+		 * (A flow too small for it, p' the yield's to every digit,
+		 * stands on the closed form.) */
+		if (fn(p, 0.5 * p * s->h, &ev, &cx) == 0 &&
+		    flow2_resid(&ev) <= TOL_OK) {
+			t = -ev.F2 / (ev.J[1][0] + 0.5 * s->h * ev.J[1][1]);
+			if (fabs(t) <= 1e-9 * (fabs(p) - 2 * s->tau_y / s->h))
+				p += t;
+		}
 		mkstate(s, p, 0.5 * p * s->h, st);
 		return SLIT_OK;
 	}
@@ -439,13 +443,17 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 			v = (fabs(bst.tau_w0) > fabs(bst.tau_wh) ?
 			    fabs(bst.tau_w0) : fabs(bst.tau_wh)) - s->tau_y;
 		if (v > 0 && s->n != 1) {
+			/* (not beyond a factor 1e3: at n >> 1 a stress excess
+			 * of a few roundings makes viscosities of 1e175) */
+			e1 = bs.eta;
 			bs.eta = hb_eta_equiv(s->K, s->n, v / bs.eta);
-			if (bs.eta > 0 && isfinite(bs.eta) &&
+			if (bs.eta > 1e-3 * e1 && bs.eta < 1e3 * e1 &&
 			    slit_dpdx_start(&bs, Q, &bst) == SLIT_OK &&
 			    isfinite(bst.dpdx) && isfinite(bst.tau_w0)) {
 				p0 = bst.dpdx;
 				t0 = bst.tau_w0;
-			}
+			} else
+				bs.eta = e1;
 		}
 	}
 	if (!isfinite(p0))

@@ -50,8 +50,11 @@ int	hb_check(const struct hb_slit *);
  * (U = 0, n != 1) Newton on the closed form in ln(p' - p'_y); otherwise,
  * or if that fails, Newton on (p', tau(0)) from the Bingham slit with the
  * viscosity K gamma^(n-1) at the nominal shear rate, the nested route as
- * the fallback (flow2.h); the result is verified (hb_residual() <=
- * 1e-12).  SLIT_OK, SLIT_EDOMAIN or (never expected) SLIT_ENOCONV.
+ * the fallback (flow2.h).  The result is verified (hb_residual() <=
+ * 1e-12, flow2_resid()) at its last evaluation, from which one small
+ * Newton step may follow unevaluated; a fixed-wall flow too small for
+ * the general evaluation (p' the yield's to every digit) stands on its
+ * closed form.  SLIT_OK, SLIT_EDOMAIN or SLIT_ENOCONV.
  */
 int	hb_dpdx(const struct hb_slit *, double Q, struct hb_state *);
 

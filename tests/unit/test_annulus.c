@@ -728,7 +728,11 @@ slit_integrate(long double p, long double t0, const struct hb_slit *s,
  * rounding of tau(0) and of p' by this test's own differences), and a
  * sliding wall never gives a plug across the gap.  The old scale took
  * 1e-12 of that sensitivity instead: an n = 3 flow whose velocity
- * condition was 47 % off passed, and one here came out as no flow.
+ * condition was 47 % off passed, and one here came out as no flow.  For
+ * n > 1 the bound is as loose as the library's estimate (the slope of
+ * the flow curve, unbounded at the yield; erflow(1) BUGS): it lets an
+ * n = 30 flow 0.79 off through here, so the cases at the end are checked
+ * against an independent solution instead.
  */
 static void
 test_hb_near_yield(void)
@@ -796,9 +800,44 @@ test_hb_near_yield(void)
 			if (eu > emax)
 				emax = eu;
 		}
-	/* (a few flows at n = 30 find no solution: refused, not wrong;
-	 * 2 with this seed, up to 6 with others) */
+	/* (a few flows at n = 30 may find no solution: refused, not
+	 * wrong) */
 	CHECK(bad <= 12);
+	/*
+	 * A review's cases, against p' solved at 40 digits (mpmath's
+	 * findroot on the profile integrated by quadrature; for the tiny
+	 * fixed-wall flow, the closed form): a sliding wall at n = 30 that
+	 * came out as no flow, one whose start (a Bingham viscosity of
+	 * 1e175) led nowhere, and a flow of 1.6e-222 m^3/s, p' the yield's
+	 * to every digit, that came out at half of it.  (p'h of the first
+	 * is 3e-6 Pa against a stress of 1.47 Pa: p' is fixed to 1e-10 at
+	 * best, and to 64 roundings 1e-7.)
+	 */
+	{
+		static const double c[3][8] = {
+			{ 1.447859035688402e-08, 0.00041395423040540018,
+			    1.4685560877777102, 3.4504473263073279, 30,
+			    0.002660701745458482, -0.0011539838231609397,
+			    1e-7 },
+			{ 2.3583094364600341e-09, -0.00038916556395498408,
+			    1.2878219597648763, 5.8264969519749226, 30,
+			    0.0045273907995007565, 640.72872319171524, 1e-12 },
+			{ -1.6073495673386072e-222, 0, 0.033913502109776131,
+			    320.81869256747314, 0.1, 0.0052371956895828379,
+			    -12.951015818344367, 1e-14 },
+		};
+
+		for (i = 0; i < 3; i++) {
+			s.U = c[i][1];
+			s.tau_y = c[i][2];
+			s.K = c[i][3];
+			s.n = c[i][4];
+			s.h = c[i][5];
+			s.b = i == 2 ? 0.027880087150456447 : 0.1;
+			CHECK(hb_dpdx(&s, c[i][0], &st) == SLIT_OK);
+			CHECK_NEAR(st.dpdx / c[i][6], 1, c[i][7]);
+		}
+	}
 	printf("hb slit near the yield, n 0.05 to 30, independent integration: "
 	    "u(h) within %.2g of its terms, %d not solved\n", emax, bad);
 }
