@@ -79,7 +79,8 @@ test_quad(void)
 
 /* ---- the Herschel-Bulkley slit ------------------------------------- */
 
-/* PHYSICS.md section 7: the fixed-wall flow rate, long double */
+/* PHYSICS.md section 7: the fixed-wall flow rate, long double, by its
+ * logarithm (no overflow of the powers for n far from 1) */
 static long double
 q_fixed(long double p, long double n, long double K, long double ty,
     long double h, long double b)
@@ -88,8 +89,9 @@ q_fixed(long double p, long double n, long double K, long double ty,
 
 	if (s0 >= H)
 		return 0;
-	return b * 2 * (n / (n + 1)) * powl(p / K, 1 / n) *
-	    powl(H - s0, (n + 1) / n) * (s0 + (H - s0) * (n + 1) / (2 * n + 1));
+	return expl(logl(b * 2 * (n / (n + 1))) + logl(p / K) / n +
+	    logl(H - s0) * (n + 1) / n + logl(s0 + (H - s0) * (n + 1) /
+	    (2 * n + 1)));
 }
 
 static void
@@ -137,20 +139,6 @@ test_hb_fixed(void)
 	    "closed form\n", emax);
 }
 
-/* the same by its logarithm (no overflow of the powers for n far from 1) */
-static long double
-q_fixed_exp(long double p, long double n, long double K, long double ty,
-    long double h, long double b)
-{
-	long double H = h / 2, s0 = ty / p;
-
-	if (s0 >= H)
-		return 0;
-	return expl(logl(b * 2 * (n / (n + 1))) + logl(p / K) / n +
-	    logl(H - s0) * (n + 1) / n + logl(s0 + (H - s0) * (n + 1) /
-	    (2 * n + 1)));
-}
-
 /*
  * The same closed form over the whole domain of n (0.001 to 1000), a
  * yield stress from 0 to far above the wall stress of the flow, and Q
@@ -177,7 +165,7 @@ test_hb_fixed_wide(void)
 			/* p' from 1e-9 above the yield to 1e4 times it */
 			p = py + (py > 0 ? py : 1e3L) *
 			    powl(10, -9 + 13 * check_urand());
-			Q = (double)q_fixed_exp(p, s.n, s.K, s.tau_y, s.h, s.b);
+			Q = (double)q_fixed(p, s.n, s.K, s.tau_y, s.h, s.b);
 			/* (n far from 1 makes absurd flow rates of p') */
 			if (!(Q > 1e-250 && Q < 1e250))
 				continue;
@@ -457,22 +445,30 @@ gam_t(long double r)
 	return t > 0 ? F : -F;
 }
 
+/* tanh-sinh, step 1/32, k from -TS_K to TS_K: node k on [a, b], *x and
+ * its weight *w; 0 where it rounds onto an end */
+#define TS_K	192
+static int
+ts_node(int k, long double a, long double b, long double *x,
+    long double *w)
+{
+	long double h = 1.0L / 32, t = k * h, u = PIL / 2 * sinhl(t);
+
+	*x = (a + b) / 2 + (b - a) / 2 * tanhl(u);
+	*w = PIL / 2 * coshl(t) / (coshl(u) * coshl(u)) * (b - a) / 2 * h;
+	return *x > a && *x < b;
+}
+
 /* tanh-sinh over [a, b]: integrals of gamma, (ro^2 - r^2) gamma, |gamma| */
 static void
 tanh_sinh(long double a, long double b, long double *I0, long double *J,
     long double *S)
 {
-	long double h = 1.0L / 32, c = (a + b) / 2, d = (b - a) / 2, t, u, x,
-	    w, r, g;
+	long double w, r, g;
 	int k;
 
-	for (k = -32 * 6; k <= 32 * 6; k++) {
-		t = k * h;
-		u = PIL / 2 * sinhl(t);
-		x = tanhl(u);
-		w = PIL / 2 * coshl(t) / (coshl(u) * coshl(u)) * d * h;
-		r = c + d * x;
-		if (!(r > a && r < b))
+	for (k = -TS_K; k <= TS_K; k++) {
+		if (!ts_node(k, a, b, &r, &w))
 			continue;
 		g = gam_t(r);
 		*I0 += w * g;
@@ -677,7 +673,7 @@ static void
 slit_integrate(long double p, long double t0, const struct hb_slit *s,
     long double *uh, long double *q, long double *S)
 {
-	long double bp[4], th = 1.0L / 32, t, v, x, w, c, d, y, g, tmp;
+	long double bp[4], w, y, g, tmp;
 	int nb = 0, j, k;
 
 	Ps = p;
@@ -699,23 +695,15 @@ slit_integrate(long double p, long double t0, const struct hb_slit *s,
 	}
 	bp[nb++] = s->h;
 	*uh = *q = *S = 0;
-	for (j = 0; j + 1 < nb; j++) {
-		c = (bp[j] + bp[j + 1]) / 2;
-		d = (bp[j + 1] - bp[j]) / 2;
-		for (k = -32 * 6; k <= 32 * 6; k++) {
-			t = k * th;
-			v = PIL / 2 * sinhl(t);
-			x = tanhl(v);
-			w = PIL / 2 * coshl(t) / (coshl(v) * coshl(v)) * d * th;
-			y = c + d * x;
-			if (!(y > bp[j] && y < bp[j + 1]))
+	for (j = 0; j + 1 < nb; j++)
+		for (k = -TS_K; k <= TS_K; k++) {
+			if (!ts_node(k, bp[j], bp[j + 1], &y, &w))
 				continue;
 			g = gam_s(y);
 			*uh += w * g;
 			*q += w * g * (s->h - y);
 			*S += w * fabsl(g);
 		}
-	}
 }
 
 /*
