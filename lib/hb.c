@@ -295,7 +295,9 @@ fn(double p, double t0, struct flow2_eval *ev, void *v)
 	    s->tau_y);
 	ev->r2 = fabs(ev->J[1][0] * p) + fabs(ev->J[1][1]) * (fabs(t0) +
 	    s->tau_y);
-	return 0;
+	/* a scale that overflowed would make any residual 0 */
+	return isfinite(ev->s1) && isfinite(ev->s2) && isfinite(ev->r1) &&
+	    isfinite(ev->r2) ? 0 : -1;
 }
 
 static void
