@@ -156,7 +156,8 @@ static double	no_rounding_flow(double, double);
 static int	solved(struct erk *, int, enum slit_type, double, double,
 		    double, profile_fn *, const void *, const void *);
 static void	fail_type(struct erk *, int, int, enum slit_type, double);
-static double	bingham_slit(const struct hb_slit *, double, double);
+static double	bingham_slit(const struct hb_slit *, double, double,
+		    int (*)(const struct slit *, double, struct slit_state *));
 static double	bingham_annulus(const struct annulus *, double, double,
 		    const struct annulus_state *, double);
 static double	wall_rate(double, double);
@@ -727,14 +728,14 @@ fail_type(struct erk *e, int what, int r, enum slit_type type, double least)
  * there is no shear.
  */
 static double
-bingham_slit(const struct hb_slit *h, double Q, double gw)
+bingham_slit(const struct hb_slit *h, double Q, double gw,
+    int (*dpdx)(const struct slit *, double, struct slit_state *))
 {
 	struct slit s;
 	struct slit_state st;
 
 	hb_bingham_slit(h, hb_eta_equiv(h->K, h->n, gw), &s);
-	if (!(s.eta > 0 && isfinite(s.eta)) || slit_dpdx(&s, Q, &st) !=
-	    SLIT_OK)
+	if (!(s.eta > 0 && isfinite(s.eta)) || dpdx(&s, Q, &st) != SLIT_OK)
 		return NAN;
 	return st.dpdx;
 }
@@ -746,9 +747,7 @@ bingham_annulus(const struct annulus *a, double Q, double gw,
 	static struct annulus b;	/* keeps its quadrature rules */
 	struct annulus_state st;
 	struct hb_slit hs;
-	struct slit s;
-	struct slit_state ss;
-	double p0, C0;
+	double pb, p0, C0;
 
 	b.U = a->U;
 	b.tau_y = a->tau_y;
@@ -768,10 +767,9 @@ bingham_annulus(const struct annulus *a, double Q, double gw,
 	C0 = hb->C;
 	if (isfinite(ps) && ps != 0 && fabs(hb->dpdx / ps - 1) < 0.01) {
 		annulus_slit(&b, &hs);
-		hb_bingham_slit(&hs, b.K, &s);
-		if (slit_dpdx_start(&s, Q, &ss) == SLIT_OK &&
-		    isfinite(ss.dpdx) && hb->dpdx != 0) {
-			p0 = ss.dpdx * (hb->dpdx / ps);
+		pb = bingham_slit(&hs, Q, gw, slit_dpdx_start);
+		if (isfinite(pb) && hb->dpdx != 0) {
+			p0 = pb * (hb->dpdx / ps);
 			C0 = hb->C * (p0 / hb->dpdx);
 		}
 	}
@@ -837,7 +835,7 @@ hb_record(struct erk *e, int *warned)
 	    st.tau_wh);
 	if (st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_w0, st.gamma_wh);
-		put_bingham(e, gw, bingham_slit(&s, Q, gw), st.dpdx);
+		put_bingham(e, gw, bingham_slit(&s, Q, gw, slit_dpdx), st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, s.tau_y);

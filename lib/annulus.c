@@ -57,15 +57,14 @@
 /* a rho beyond what any rule needs */
 #define RHO_FAR		1e6
 
-static const int sizes[ANN_NRULES] = { 4, 6, 8, 12, 16 };
-/* pick()'s rho for each rule: exp(16.5/m) */
-static const double pick_need[ANN_NRULES] = { 61.87, 15.64, 7.87, 3.96,
-	2.80 };
-/* the Gauss-Jacobi rules from an edge, and their rho (the same rule): 2
- * and 3 nodes serve a thin layer whose branch point is far */
+/* the Gauss-Jacobi rules from an edge (2 and 3 nodes serve a thin layer
+ * whose branch point is far), and the least rho of each: exp(16.5/m) */
 static const int gj_sizes[ANN_NGJ] = { 2, 3, 4, 6, 8, 12, 16 };
 static const double gj_need[ANN_NGJ] = { 3827, 244.7, 61.87, 15.64, 7.87,
 	3.96, 2.80 };
+/* the Gauss-Legendre rules, 4 to 16 nodes, and pick()'s rho: the same */
+static const int *const sizes = gj_sizes + ANN_NGJ - ANN_NRULES;
+static const double *const pick_need = gj_need + ANN_NGJ - ANN_NRULES;
 
 /*
  * The least rho at which m-point Gauss-Legendre (m = 4, 6, 8, 12, 16)

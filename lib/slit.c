@@ -105,7 +105,7 @@ static void	flow_at(const struct slit *, double, struct slit_state *,
 static void	canon_solve(struct canon *);
 static void	detached(struct canon *);
 static double	detached_guess(double, double, double, double);
-static int	forward(const struct prob *, struct slit_state *);
+static int	forward(const struct prob *, struct slit_state *, int);
 static int	forward_fast(const struct prob *, struct slit_state *);
 static int	forward_brent(const struct prob *, struct slit_state *);
 static int	inverse_start(const struct slit *, double, double, int *,
@@ -588,8 +588,10 @@ forward_brent(const struct prob *pb, struct slit_state *st)
 	return SLIT_OK;
 }
 
+/* the closed forms and the fast path, verified (verify) with the Brent
+ * fallback, or not */
 static int
-forward(const struct prob *pb, struct slit_state *st)
+forward(const struct prob *pb, struct slit_state *st, int verify)
 {
 	const struct slit *sl = pb->sl;
 	double Q;
@@ -604,7 +606,7 @@ forward(const struct prob *pb, struct slit_state *st)
 		return SLIT_OK;
 	}
 	forward_fast(pb, st);
-	if (slit_residual(sl, pb->Q, st) <= TOL_FAST)
+	if (!verify || slit_residual(sl, pb->Q, st) <= TOL_FAST)
 		return SLIT_OK;
 	if (forward_brent(pb, st) == SLIT_OK &&
 	    slit_residual(sl, pb->Q, st) <= TOL_FALLBACK)
@@ -629,7 +631,6 @@ slit_dpdx_brent(const struct slit *sl, double Q, struct slit_state *st)
 	return forward_brent(&pb, st);
 }
 
-/* the fast path alone (verify: 0), or with its checks and fallback */
 static int
 dpdx(const struct slit *sl, double Q, struct slit_state *st, int verify)
 {
@@ -640,13 +641,7 @@ dpdx(const struct slit *sl, double Q, struct slit_state *st, int verify)
 	pb.sl = sl;
 	pb.Q = Q;
 	pb.S = 0.5 * sl->b * sl->h * sl->U;
-	if (verify)
-		return forward(&pb, st);
-	if (Q == 0 && sl->U == 0)
-		set_no_flow(sl, NAN, st);
-	else
-		forward_fast(&pb, st);
-	return SLIT_OK;
+	return forward(&pb, st, verify);
 }
 
 int
@@ -891,7 +886,7 @@ slit_P_of_TV(double T, double V, struct slit_dimless *d,
 	sl.tau_y = fabs(T);
 	sl.U = pb.S / 6;
 	pb.sl = &sl;
-	if ((e = forward(&pb, &st)) != SLIT_OK)
+	if ((e = forward(&pb, &st, 1)) != SLIT_OK)
 		return e;
 	d->P = st.dpdx / pb.Q;
 	d->A = st.dpdx_excess / pb.Q;

@@ -728,7 +728,7 @@ test_hb_near_yield(void)
 	static const double ns[] = { 0.05, 0.5, 3, 30 };
 	struct hb_slit s;
 	struct hb_state st;
-	long double uh, q, S, u2, q2, u3, q3, d0, dp;
+	long double uh, q, S, S2, u2, q2, u3, q3, d0, dp;
 	double Q, eu, eq, ku, kq, emax = 0;
 	int i, j, r, bad = 0;
 
@@ -767,9 +767,8 @@ test_hb_near_yield(void)
 			slit_integrate(st.dpdx, st.tau_w0, &s, &uh, &q, &S);
 			d0 = 1e-15L * (fabs(st.tau_w0) + s.tau_y);
 			dp = 1e-15L * fabs(st.dpdx);
-			slit_integrate(st.dpdx, st.tau_w0 + d0, &s, &u2, &q2, &S);
-			slit_integrate(st.dpdx + dp, st.tau_w0, &s, &u3, &q3, &S);
-			slit_integrate(st.dpdx, st.tau_w0, &s, &uh, &q, &S);
+			slit_integrate(st.dpdx, st.tau_w0 + d0, &s, &u2, &q2, &S2);
+			slit_integrate(st.dpdx + dp, st.tau_w0, &s, &u3, &q3, &S2);
 			/* the change that one rounding makes, over 1e-15 */
 			ku = (double)((fabsl(u2 - uh) + fabsl(u3 - uh)) *
 			    (DBL_EPSILON / 1e-15L));
