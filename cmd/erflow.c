@@ -156,10 +156,8 @@ static double	no_rounding_flow(double, double);
 static int	solved(struct erk *, int, enum slit_type, double, double,
 		    double, profile_fn *, const void *, const void *);
 static void	fail_type(struct erk *, int, int, enum slit_type, double);
-static double	bingham_slit(const struct hb_slit *, double, double,
-		    int (*)(const struct slit *, double, struct slit_state *));
-static double	bingham_annulus(const struct annulus *, double, double,
-		    const struct annulus_state *, double);
+static double	bingham_slit(const struct hb_slit *, double, double);
+static double	bingham_annulus(const struct annulus *, double, double);
 static double	wall_rate(double, double);
 static void	put_pair(struct erk *, size_t, double, double);
 static void	put_bingham(struct erk *, double, double, double);
@@ -728,26 +726,23 @@ fail_type(struct erk *e, int what, int r, enum slit_type type, double least)
  * there is no shear.
  */
 static double
-bingham_slit(const struct hb_slit *h, double Q, double gw,
-    int (*dpdx)(const struct slit *, double, struct slit_state *))
+bingham_slit(const struct hb_slit *h, double Q, double gw)
 {
 	struct slit s;
 	struct slit_state st;
 
 	hb_bingham_slit(h, hb_eta_equiv(h->K, h->n, gw), &s);
-	if (!(s.eta > 0 && isfinite(s.eta)) || dpdx(&s, Q, &st) != SLIT_OK)
+	if (!(s.eta > 0 && isfinite(s.eta)) ||
+	    slit_dpdx(&s, Q, &st) != SLIT_OK)
 		return NAN;
 	return st.dpdx;
 }
 
 static double
-bingham_annulus(const struct annulus *a, double Q, double gw,
-    const struct annulus_state *hb, double ps)
+bingham_annulus(const struct annulus *a, double Q, double gw)
 {
 	static struct annulus b;	/* keeps its quadrature rules */
 	struct annulus_state st;
-	struct hb_slit hs;
-	double pb, p0, C0;
 
 	b.U = a->U;
 	b.tau_y = a->tau_y;
@@ -755,25 +750,7 @@ bingham_annulus(const struct annulus *a, double Q, double gw,
 	b.n = 1;
 	b.ri = a->ri;
 	b.ro = a->ro;
-	if (!(b.K > 0 && isfinite(b.K)))
-		return NAN;
-	/*
-	 * The start: the Herschel-Bulkley flow; where the slit is close to
-	 * the annulus, the Bingham slit of this viscosity times what the
-	 * annulus made of the Herschel-Bulkley slit (the two fluids' slit
-	 * errors are closer still)
-	 */
-	p0 = hb->dpdx;
-	C0 = hb->C;
-	if (isfinite(ps) && ps != 0 && fabs(hb->dpdx / ps - 1) < 0.01) {
-		annulus_slit(&b, &hs);
-		pb = bingham_slit(&hs, Q, gw, slit_dpdx_start);
-		if (isfinite(pb) && hb->dpdx != 0) {
-			p0 = pb * (hb->dpdx / ps);
-			C0 = hb->C * (p0 / hb->dpdx);
-		}
-	}
-	if (annulus_dpdx_from(&b, Q, p0, C0, &st) != SLIT_OK)
+	if (!(b.K > 0 && isfinite(b.K)) || annulus_dpdx(&b, Q, &st) != SLIT_OK)
 		return NAN;
 	return st.dpdx;
 }
@@ -835,7 +812,7 @@ hb_record(struct erk *e, int *warned)
 	    st.tau_wh);
 	if (st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_w0, st.gamma_wh);
-		put_bingham(e, gw, bingham_slit(&s, Q, gw, slit_dpdx), st.dpdx);
+		put_bingham(e, gw, bingham_slit(&s, Q, gw), st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, s.tau_y);
@@ -910,8 +887,7 @@ annulus_record(struct erk *e)
 		put_pair(e, H_SLIT, ps, st.dpdx);
 	if (fluid == FL_HB && st.type != SLIT_NO_FLOW) {
 		gw = wall_rate(st.gamma_wi, st.gamma_wo);
-		put_bingham(e, gw, bingham_annulus(&a, Q, gw, &st, ps),
-		    st.dpdx);
+		put_bingham(e, gw, bingham_annulus(&a, Q, gw), st.dpdx);
 	}
 	if (power_law)
 		erk_num(e, H_TAUY, a.tau_y);

@@ -269,6 +269,9 @@ static double	gamma_at(const struct annulus *, double, double, double);
 static double	cx_rm2(const struct annulus *);
 static double	start_C(const struct annulus *, double, enum slit_type,
 		    double, double, double, double);
+struct thin;
+static void	thin_start(struct annulus *, const struct thin *, double *,
+		    double *);
 
 static int
 bad_ann(const struct annulus *a)
@@ -326,6 +329,12 @@ rules(struct annulus *a)
 	    c, a->rules.pole);
 	order_rules(zero_tab, (int)(sizeof(zero_tab) / sizeof(zero_tab[0])),
 	    c, a->rules.zero);
+	if (quad_gauss_jacobi(2, c - 1, x, w) != 0)
+		return -1;
+	a->rules.gjm[0][0] = x[0];
+	a->rules.gjm[0][1] = w[0];
+	a->rules.gjm[1][0] = x[1];
+	a->rules.gjm[1][1] = w[1];
 	/* a rule now, so that a bad n shows at once */
 	return quad_gauss_jacobi(4, c, x, w);
 }
@@ -1026,43 +1035,205 @@ start_C(const struct annulus *a, double p, enum slit_type type, double y1,
 	}
 }
 
+/* the slit approximation's solution, as thin_start() takes it */
+struct thin {
+	enum slit_type type;
+	double p, tw0, twh;	/* p', the wall stresses */
+	double y1, y2, hy2;	/* the plug's edges, h - y2 */
+	double g0, gh;		/* |du/dy| at the walls (not for n = 1) */
+};
+
+/* one node of thin_start()'s moments: f' (weight fp) times z^k in m[k],
+ * f (weight f) times 1 and z^2 in m[4], m[5] */
+static inline void
+thin_node(double z, double fp, double f, double *m)
+{
+	double z2 = z * z;
+
+	m[0] += fp;
+	m[1] += fp * z;
+	m[2] += fp * z2;
+	m[3] += fp * z2 * z;
+	m[4] += f;
+	m[5] += f * z2;
+}
+
+/*
+ * thin_start()'s moments over a sheared layer from its edge (where the
+ * excess over the yield vanishes; z = ze there) a length L along dir
+ * (+-1) to a wall of shear rate magnitude gw and stress sign sg, times
+ * wt: 2-node Gauss-Jacobi of the weights x^(c-1) (f') and x^c (f).
+ */
+static void
+thin_layer(const struct annulus *a, const double (*rc)[2], double P,
+    double ze, double L, double dir, double gw, double sg, double wt,
+    double *m)
+{
+	double c = a->rules.c;
+	int i;
+
+	for (i = 0; i < 2; i++) {
+		thin_node(ze + dir * L * a->rules.gjm[i][0], wt *
+		    a->rules.gjm[i][1] * c * gw / P, 0, m);
+		thin_node(ze + dir * L * rc[i][0], 0, wt * L * rc[i][1] * sg *
+		    gw, m);
+	}
+}
+
+/*
+ * The start from the slit approximation's solution t (y from the outer
+ * wall; tw0 - p'y = -tau), corrected to first order in h/rm.  With
+ * r = rm - z, z = y - h/2, the stress is
+ *   sigma = -tau = sm - p'z + (sm z - p'z^2/2)/rm + O((h/rm)^2),
+ * sm = sigma(rm), and the flow is b int u dy - 2 pi int z u dy, so at the
+ * slit's solution the annulus misses the sliding wall's speed by
+ *   dU = int f'(sigma) ds dy      (ds the first-order term above)
+ * and the flow by
+ *   dQ = b int f' ds (h - y) dy - 2 pi int f(sigma) (H^2 - z^2)/2 dy
+ * (f the shear rate of a stress, H = h/2); one Newton step with the
+ * slit's own derivatives (d sigma/d sm = 1, d sigma/dp' = -z) removes
+ * them, leaving errors of second order.  The integrals run over the
+ * slit's sheared layers, in which f' = (c/K)(u/K)^(c-1) with the excess
+ * u = |p'| |y - ye| over the yield at the edge ye (thin_layer()); a flow
+ * with no plug is the difference of two layers from the edge where the
+ * stress would reach the yield, or where that is farther than h from the
+ * gap, 4-node Gauss-Legendre in y.  Where there is no such correction (no
+ * flow, p' = 0, a non-finite step), the slit's p' and start_C().
+ */
+static void
+thin_start(struct annulus *a, const struct thin *t, double *p0,
+    double *C0)
+{
+	const double (*rc)[2] = gj(&a->rules, 0);
+	double h = a->ro - a->ri, H = 0.5 * h, rm = 0.5 * (a->ri + a->ro),
+	    c = a->rules.c, K = a->K, p = t->p, P = fabs(p), sm = t->tw0 - p * H,
+	    m[6] = { 0, 0, 0, 0, 0, 0 }, v[7], y, s, u, F, ze, g0, gh, s0, sh,
+	    det, dsm, dp;
+	int i;
+
+	*p0 = p;
+	*C0 = start_C(a, p, t->type, t->y1, t->y2, t->tw0, t->twh);
+	if (t->type == SLIT_NO_FLOW || rc == NULL || !isfinite(*C0) ||
+	    !(P > 0))
+		return;
+	s0 = t->tw0 > 0 ? 1 : -1;	/* the stress's sign at y = 0, */
+	sh = t->twh > 0 ? -1 : 1;	/* at y = h: sigma(h) = -twh */
+	if (t->type != SLIT_NO_PLUG) {
+		/* [0, y1] to the fixed wall, [y2, h] to the sliding one */
+		g0 = a->n == 1 ? P * t->y1 / K : t->g0;
+		gh = a->n == 1 ? P * t->hy2 / K : t->gh;
+		if (t->y1 > 0)
+			thin_layer(a, rc, P, t->y1 - H, t->y1, -1, g0, s0, 1, m);
+		if (t->hy2 > 0)
+			thin_layer(a, rc, P, t->y2 - H, t->hy2, 1, gh, sh, 1, m);
+	} else {
+		/* sigma = +-tau_y at y = ze + H: beyond the gap, or (tau_y
+		 * = 0) in it */
+		ze = (t->tw0 - s0 * a->tau_y) / p - H;
+		g0 = a->n == 1 ? P * fabs(ze + H) / K : t->g0;
+		gh = a->n == 1 ? P * fabs(H - ze) / K : t->gh;
+		if (fabs(ze) <= H) {
+			thin_layer(a, rc, P, ze, ze + H, -1, g0, s0, 1, m);
+			thin_layer(a, rc, P, ze, H - ze, 1, gh, sh, 1, m);
+		} else if (ze < -H && ze > -3 * H) {
+			thin_layer(a, rc, P, ze, H - ze, 1, gh, sh, 1, m);
+			thin_layer(a, rc, P, ze, -H - ze, 1, g0, s0, -1, m);
+		} else if (ze > H && ze < 3 * H) {
+			thin_layer(a, rc, P, ze, ze + H, -1, g0, s0, 1, m);
+			thin_layer(a, rc, P, ze, ze - H, -1, gh, sh, -1, m);
+		} else {
+			for (i = 0; i < 4; i++) {
+				y = h * gl4[i][0];
+				s = t->tw0 - p * y;
+				u = fabs(s) - a->tau_y;
+				if (!(u > 0))
+					return;
+				F = pw(u / K, c);
+				thin_node(y - H, h * gl4[i][1] * c * F / u,
+				    h * gl4[i][1] * (s > 0 ? F : -F), m);
+			}
+		}
+	}
+	/* f' times 1, z, H - z, z (H - z), ds, ds (H - z), with the
+	 * first-order stress ds = (sm z - p'z^2/2)/rm; f (H^2 - z^2)/2 */
+	v[0] = m[0];
+	v[1] = m[1];
+	v[2] = H * m[0] - m[1];
+	v[3] = H * m[1] - m[2];
+	v[4] = (sm * m[1] - 0.5 * p * m[2]) / rm;
+	v[5] = (sm * v[3] - 0.5 * p * (H * m[2] - m[3])) / rm;
+	v[6] = 0.5 * (H * H * m[4] - m[5]);
+	/* (dQ/b, dU) + [v2, -v3; v0, -v1] (dsm, dp') = 0 */
+	det = v[3] * v[0] - v[2] * v[1];
+	dsm = (v[1] * (v[5] - v[6] / rm) - v[3] * v[4]) / det;
+	dp = (v[0] * (v[5] - v[6] / rm) - v[2] * v[4]) / det;
+	if (!isfinite(dsm) || !isfinite(dp))
+		return;
+	*p0 = p + dp;
+	*C0 = rm * (0.5 * *p0 * rm - (sm + dsm));
+}
+
 int
-annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
+annulus_start(struct annulus *a, double Q, double *p0, double *C0,
     double *dpdx_slit)
 {
 	struct hb_slit hs;
 	struct hb_state hst;
 	struct slit bs;
 	struct slit_state bst;
-	struct flow2_eval ev;
-	struct ctx cx;
-	double p0 = NAN, C0 = NAN, g, S, ps, ts, p, th, ro = a->ro;
+	struct thin t;
 	int r;
 
-	if (dpdx_slit != NULL)
-		*dpdx_slit = NAN;
+	*p0 = *C0 = *dpdx_slit = NAN;
 	if (bad_ann(a) || !isfinite(Q) || rules(a) != 0)
 		return SLIT_EDOMAIN;
-	/* the slit approximation: the start, and a result of its own */
 	annulus_slit(a, &hs);
 	if (a->n == 1) {
 		hb_bingham_slit(&hs, hs.K, &bs);
 		r = slit_dpdx(&bs, Q, &bst);
-		if (r == SLIT_OK) {
-			p0 = bst.dpdx;
-			C0 = start_C(a, p0, bst.type, bst.y1, bst.y2,
-			    bst.tau_w0, bst.tau_wh);
-		}
+		t.type = bst.type;
+		t.p = bst.dpdx;
+		t.tw0 = bst.tau_w0;
+		t.twh = bst.tau_wh;
+		t.y1 = bst.y1;
+		t.y2 = bst.y2;
+		t.hy2 = bst.h_minus_y2;
+		t.g0 = t.gh = NAN;	/* thin_start() makes them */
 	} else {
 		r = hb_dpdx(&hs, Q, &hst);
-		if (r == SLIT_OK) {
-			p0 = hst.dpdx;
-			C0 = start_C(a, p0, hst.type, hst.y1, hst.y2,
-			    hst.tau_w0, hst.tau_wh);
-		}
+		t.type = hst.type;
+		t.p = hst.dpdx;
+		t.tw0 = hst.tau_w0;
+		t.twh = hst.tau_wh;
+		t.y1 = hst.y1;
+		t.y2 = hst.y2;
+		t.hy2 = hst.h_minus_y2;
+		t.g0 = fabs(hst.gamma_w0);
+		t.gh = fabs(hst.gamma_wh);
 	}
+	if (r == SLIT_OK) {
+		*dpdx_slit = t.p;
+		thin_start(a, &t, p0, C0);
+	}
+	return SLIT_OK;
+}
+
+int
+annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
+    double *dpdx_slit)
+{
+	struct hb_slit hs;
+	struct flow2_eval ev;
+	struct ctx cx;
+	double p0, C0, pslit, g, S, ps, ts, p, th, ro = a->ro;
+	int r;
+
+	r = annulus_start(a, Q, &p0, &C0, &pslit);
 	if (dpdx_slit != NULL)
-		*dpdx_slit = p0;
+		*dpdx_slit = pslit;
+	if (r != SLIT_OK)
+		return r;
+	annulus_slit(a, &hs);
 	if (Q == 0 && a->U == 0) {
 		no_flow(a, NAN, st);
 		return SLIT_OK;
@@ -1089,34 +1260,6 @@ annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
 		    !(flow2_resid(&ev) <= TOL_OK))
 			return SLIT_ENOCONV;
 	}
-	mkstate(a, p, th * cx.rm, st);
-	return SLIT_OK;
-}
-
-int
-annulus_dpdx_from(struct annulus *a, double Q, double p0, double C0,
-    struct annulus_state *st)
-{
-	struct flow2_eval ev;
-	struct ctx cx;
-	double h = a->ro - a->ri, ps, ts, p, th;
-
-	if (bad_ann(a) || !isfinite(Q) || rules(a) != 0)
-		return SLIT_EDOMAIN;
-	if (Q == 0 && a->U == 0) {
-		no_flow(a, NAN, st);
-		return SLIT_OK;
-	}
-	if (!isfinite(p0) || !isfinite(C0))
-		return annulus_dpdx(a, Q, st);
-	ts = stress_scale(a, p0, a->K) + a->tau_y;
-	ps = flow2_pscale(p0, 2 * ts / h);
-	cx.a = a;
-	cx.Q = Q;
-	cx.rm = 0.5 * (a->ri + a->ro);
-	if (flow2_solve(fn, &cx, p0, C0 / cx.rm, ps, ts, &p, &th, &ev) !=
-	    FLOW2_OK || !(flow2_resid(&ev) <= TOL_OK))
-		return annulus_dpdx(a, Q, st);
 	mkstate(a, p, th * cx.rm, st);
 	return SLIT_OK;
 }

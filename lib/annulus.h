@@ -29,8 +29,9 @@
  * function of s: Gauss-Jacobi rules with that weight (quad.h), graded
  * panels where the smooth factor has a near singularity, Gauss-Legendre in
  * r where there is no edge; the Bingham fluid's layers (n = 1) in closed
- * form.  Newton on (p', C) from the slit approximation
- * (flow2.h) gives the state; the result is verified.
+ * form.  Newton on (p', C) (flow2.h) from the slit approximation,
+ * corrected to first order in the gap over the mean radius, gives the
+ * state; the result is verified.
  */
 #ifndef ERKIT_ANNULUS_H
 #define ERKIT_ANNULUS_H
@@ -53,6 +54,7 @@ struct ann_rules {
 	double pole[ANN_NRULES];	/* the least rho of each Gauss-Legendre
 					   rule for a pole of order c, */
 	double zero[ANN_NRULES];	/* and for a zero of order c */
+	double gjm[2][2];	/* 2-node Gauss-Jacobi x^(c-1): the start */
 };
 
 struct annulus {
@@ -86,10 +88,14 @@ int	annulus_check(const struct annulus *);
 int	annulus_dpdx(struct annulus *, double Q, struct annulus_state *);
 int	annulus_dpdx_slit(struct annulus *, double Q, struct annulus_state *,
 	    double *dpdx_slit);
-/* the same from a start (p0, C0) near the solution, e.g. that of a
- * similar fluid (falls back to annulus_dpdx() when it does not converge) */
-int	annulus_dpdx_from(struct annulus *, double Q, double p0, double C0,
-	    struct annulus_state *);
+/*
+ * That start: the slit approximation's solution (its p' in *dpdx_slit)
+ * corrected to first order in (ro - ri)/(ri + ro), so that its errors in
+ * p' and C are of second order in the gap.  NAN where the slit has no
+ * solution; SLIT_EDOMAIN for a bad annulus or Q.
+ */
+int	annulus_start(struct annulus *, double Q, double *p0, double *C0,
+	    double *dpdx_slit);
 
 /* the inverses, as hb.h (there is no ENOTUNIQUE for tau_y in the annulus
  * except no flow: the curvature makes every sheared layer feel tau_y) */

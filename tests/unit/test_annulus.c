@@ -416,6 +416,61 @@ test_thin(void)
 	}
 }
 
+/*
+ * annulus_start(): the slit's solution corrected to first order in the
+ * gap leaves errors of second order, in p' and in the mid-gap stress
+ * sm = p' rm/2 - C/rm, measured against the solution in units of the
+ * larger wall stress: four halvings of (ro - ri)/rm from 1/64 divide them
+ * by more than 40 (a first-order error would fall by 16, as the slit's own
+ * p' does with a sliding wall, whose drag flow is of first order).  Every
+ * type, sliding wall or not, n below and above 1.
+ */
+static void
+test_start(void)
+{
+	static const double fl[][5] = {	/* n, K, tau_y, U, Q at h = 0.5 mm */
+		{ 1, 0.1, 3000, 0, 2e-6 }, { 0.4, 2, 3000, 0.02, 2e-6 },
+		{ 1.6, 2, 0, 0, 2e-6 }, { 0.7, 2, 3000, -0.01, 2e-6 },
+		{ 0.6, 1, 2000, 0.3, 2e-7 }, { 0.6, 1, 2000, 0.3, 2e-5 },
+		{ 2, 0.5, 500, 0.1, 1e-6 }, { 0.6, 1, 2000, 0.05, -3e-6 },
+		{ 1, 1, 5000, 0.2, 3e-7 }, { 0.5, 1, 0, 0.3, 1e-6 },
+		{ 1.5, 1, 100, -0.5, 5e-7 }, { 0.8, 1, 300, 0.05, 1.1e-6 },
+		{ 0.8, 1, 3000, 0.2, 1.57e-6 }, { 0.8, 1, 3000, 0.05, 2.36e-7 }
+	};
+	static struct annulus a;
+	struct annulus_state st;
+	double p0, C0, ps, q, h, rm, ts, e[11], es[11];
+	int f, k, ntype[5] = { 0 };
+
+	for (f = 0; f < (int)(sizeof(fl) / sizeof(fl[0])); f++) {
+		a.n = fl[f][0];
+		a.K = fl[f][1];
+		a.tau_y = fl[f][2];
+		a.U = fl[f][3];
+		a.ro = 0.01;
+		for (k = 6; k <= 10; k += 4) {
+			a.ri = a.ro * (1 - 0.5 * pow(2, -k));
+			h = a.ro - a.ri;
+			rm = 0.5 * (a.ri + a.ro);
+			q = fl[f][4] * h / 5e-4 * rm / a.ro;
+			CHECK(annulus_dpdx(&a, q, &st) == SLIT_OK);
+			CHECK(annulus_start(&a, q, &p0, &C0, &ps) == SLIT_OK);
+			ntype[st.type]++;
+			ts = fmax(fabs(st.tau_wi), fabs(st.tau_wo));
+			e[k] = fmax(fabs(p0 - st.dpdx) * h, fabs((p0 * rm / 2 -
+			    C0 / rm) - (st.dpdx * rm / 2 - st.C / rm))) / ts;
+			es[k] = fabs(ps - st.dpdx) * h / ts;
+		}
+		CHECK_MSG(e[10] <= e[6] / 40 + 1e-13, "fluid %d: %g after %g",
+		    f, e[10], e[6]);
+		if (a.U != 0)
+			CHECK_MSG(es[10] >= es[6] / 20 && e[10] <= 1e-3 * es[10],
+			    "fluid %d: the slit's %g after %g", f, es[10],
+			    es[6]);
+	}
+	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
+}
+
 /* ---- independent integration of the annulus profile -------------- */
 
 static long double Pt, Ct, TYt, Kt, Nt, ROt;
@@ -1087,6 +1142,7 @@ main(int argc, char **argv)
 	test_newtonian();
 	test_buckingham();
 	test_thin();
+	test_start();
 	test_independent(0);
 	test_roundtrips();
 	test_refused();
