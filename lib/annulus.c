@@ -1184,13 +1184,17 @@ annulus_start(struct annulus *a, double Q, double *p0, double *C0,
 	struct thin t;
 	int r;
 
-	*p0 = *C0 = *dpdx_slit = NAN;
+	*p0 = *C0 = NAN;
+	if (dpdx_slit != NULL)
+		*dpdx_slit = NAN;
 	if (bad_ann(a) || !isfinite(Q) || rules(a) != 0)
 		return SLIT_EDOMAIN;
 	annulus_slit(a, &hs);
 	if (a->n == 1) {
+		/* (unverified where it is only the start) */
 		hb_bingham_slit(&hs, hs.K, &bs);
-		r = slit_dpdx(&bs, Q, &bst);
+		r = dpdx_slit != NULL ? slit_dpdx(&bs, Q, &bst) :
+		    slit_dpdx_start(&bs, Q, &bst);
 		t.type = bst.type;
 		t.p = bst.dpdx;
 		t.tw0 = bst.tau_w0;
@@ -1212,7 +1216,8 @@ annulus_start(struct annulus *a, double Q, double *p0, double *C0,
 		t.gh = fabs(hst.gamma_wh);
 	}
 	if (r == SLIT_OK) {
-		*dpdx_slit = t.p;
+		if (dpdx_slit != NULL)
+			*dpdx_slit = t.p;
 		thin_start(a, &t, p0, C0);
 	}
 	return SLIT_OK;
@@ -1225,12 +1230,10 @@ annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
 	struct hb_slit hs;
 	struct flow2_eval ev;
 	struct ctx cx;
-	double p0, C0, pslit, g, S, ps, ts, p, th, ro = a->ro;
+	double p0, C0, g, S, ps, ts, p, th, ro = a->ro;
 	int r;
 
-	r = annulus_start(a, Q, &p0, &C0, &pslit);
-	if (dpdx_slit != NULL)
-		*dpdx_slit = pslit;
+	r = annulus_start(a, Q, &p0, &C0, dpdx_slit);
 	if (r != SLIT_OK)
 		return r;
 	annulus_slit(a, &hs);

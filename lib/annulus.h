@@ -89,10 +89,11 @@ int	annulus_dpdx(struct annulus *, double Q, struct annulus_state *);
 int	annulus_dpdx_slit(struct annulus *, double Q, struct annulus_state *,
 	    double *dpdx_slit);
 /*
- * That start: the slit approximation's solution (its p' in *dpdx_slit)
- * corrected to first order in (ro - ri)/(ri + ro), so that its errors in
- * p' and C are of second order in the gap.  NAN where the slit has no
- * solution; SLIT_EDOMAIN for a bad annulus or Q.
+ * That start: the slit approximation's solution (its p' in *dpdx_slit,
+ * verified; NULL: not wanted) corrected to first order in
+ * (ro - ri)/(ri + ro), so that its errors in p' and C are of second order
+ * in the gap.  NAN where the slit has no solution; SLIT_EDOMAIN for a bad
+ * annulus or Q.
  */
 int	annulus_start(struct annulus *, double Q, double *p0, double *C0,
 	    double *dpdx_slit);
