@@ -394,6 +394,43 @@ fixed_walls(const struct hb_slit *s, double Q, double *p)
 	return -1;
 }
 
+/*
+ * A plug on a wall moves with that wall, so the one sheared layer, a
+ * thick from the other wall, spans the speed |U| whatever tau_y:
+ * k a^(c+1)/(c+1) = |U|, k = (p'/K)^c.  In the frame p' > 0 the plug is
+ * on the fixed wall only with U < 0, and the flow is then b U a/(c+2); on
+ * the sliding wall only with U > 0, the flow b U (h - a/(c+2)).  So the
+ * flow gives a, a gives p' and the stress tau(0), all in closed form, and
+ * the type whose plug holds (0 < a < h, the stress within the yield across
+ * the plug: p'(h - a) <= 2 tau_y) is the solution (the two need
+ * Q/(b h U) <= 1/(c+2) and >= (c+1)/(c+2): at most one can).  0 and
+ * (*p, *t0), or -1.
+ */
+static int
+wall_plug(const struct hb_slit *s, double Q, double *p, double *t0)
+{
+	double c = 1 / s->n, q = Q / (s->b * s->h * s->U), a, P, m;
+	int fixed;
+
+	if (s->U == 0 || !(s->tau_y > 0) || !isfinite(q))
+		return -1;
+	for (fixed = 0; fixed < 2; fixed++) {
+		a = (c + 2) * s->h * (fixed ? q : 1 - q);
+		if (!(a > 0 && a < s->h))
+			continue;
+		P = s->K * exp(s->n * (log((c + 1) * fabs(s->U)) - (c + 1) *
+		    log(a)));
+		if (!(P * (s->h - a) <= 2 * s->tau_y) || !isfinite(P))
+			continue;
+		m = (fixed ? -1 : 1) * (s->U > 0 ? 1 : -1);
+		*p = m * P;
+		*t0 = m * (fixed ? P * (s->h - a) - s->tau_y : s->tau_y + P *
+		    a);
+		return 0;
+	}
+	return -1;
+}
+
 int
 hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 {
@@ -429,12 +466,14 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 		mkstate(s, p, 0.5 * p * s->h, st);
 		return SLIT_OK;
 	}
-	/* the start: the Bingham slit at the nominal shear rate */
+	/* the start: a plug on a wall in closed form, or the Bingham slit
+	 * at the nominal shear rate */
 	S = 0.5 * s->b * s->h * s->U;
 	g = 6 * fabs(Q - S) / (s->b * s->h * s->h) + fabs(s->U) / s->h;
 	hb_bingham_slit(s, hb_eta_equiv(s->K, s->n, g), &bs);
 	p0 = t0 = NAN;
-	if (slit_dpdx_start(&bs, Q, &bst) == SLIT_OK) {
+	if ((s->n == 1 || wall_plug(s, Q, &p0, &t0) != 0) &&
+	    slit_dpdx_start(&bs, Q, &bst) == SLIT_OK) {
 		p0 = bst.dpdx;
 		t0 = bst.tau_w0;
 		/* once more at that flow's own wall shear rate (the

@@ -235,6 +235,57 @@ test_hb_bingham(void)
 	    "%d)\n", emax, ntype[1], ntype[2], ntype[3], ntype[4]);
 }
 
+/*
+ * A plug on a wall, built from its solution: the plug moves with the wall
+ * it touches, so the sheared layer a (from the other wall) spans the wall
+ * speed, U = (p'/K)^(1/n) a^(1/n+1)/(1/n+1), whatever tau_y; its flow is
+ * b U a/(1/n+2) with the plug on the fixed wall (U < 0 for p' > 0), and
+ * b U (h - a/(1/n+2)) on the sliding one (U > 0).  p' and a are drawn
+ * (with the plug within the yield, p'(h - a) < 2 tau_y), U and Q made from
+ * them in long double, the frame mirrored at random; hb_dpdx() must give
+ * the p' and the type back.
+ */
+static void
+test_hb_wall_plug(void)
+{
+	struct hb_slit s;
+	struct hb_state st;
+	long double c, a, P, U, Q, m;
+	double emax = 0, e;
+	int i, fixed, bad = 0;
+
+	for (i = 0; i < 4000; i++) {
+		rand_hb_slit(&s);
+		s.n = 0.1 * pow(50, check_urand());
+		s.tau_y = 10 + 10000 * check_urand();
+		c = 1.0L / s.n;
+		fixed = i % 2;
+		a = s.h * (0.02 + 0.96 * check_urand());
+		P = (0.01 + 0.98 * check_urand()) * 2 * s.tau_y / (s.h - a);
+		U = powl(P / s.K, c) * powl(a, c + 1) / (c + 1);
+		if (fixed) {
+			U = -U;
+			Q = s.b * U * a / (c + 2);
+		} else
+			Q = s.b * U * (s.h - a / (c + 2));
+		m = check_urand() < 0.5 ? -1 : 1;
+		s.U = (double)(m * U);
+		if (hb_dpdx(&s, (double)(m * Q), &st) != SLIT_OK) {
+			bad++;
+			continue;
+		}
+		CHECK(st.type == (fixed ? SLIT_PLUG_AT_FIXED_WALL :
+		    SLIT_PLUG_AT_MOVING_WALL));
+		e = (double)fabsl(st.dpdx / (m * P) - 1);
+		if (e > emax)
+			emax = e;
+	}
+	CHECK(bad == 0);
+	CHECK_MSG(emax <= 1e-13, "p' off by %g", emax);
+	printf("hb slit, a plug on a wall: p' within %.2g of its closed form\n",
+	    emax);
+}
+
 /* every type of the sliding-wall HB slit, verified and inverted */
 static void
 test_hb_sliding(void)
@@ -1153,5 +1204,6 @@ main(int argc, char **argv)
 	test_scale_overflow();
 	test_hb_fixed_wide();
 	test_hb_near_yield();
+	test_hb_wall_plug();
 	return check_report(argv[0]);
 }
