@@ -1243,7 +1243,7 @@ annulus_dpdx_slit(struct annulus *a, double Q, struct annulus_state *st,
 	}
 	S = 0.5 * hs.b * hs.h * hs.U;
 	g = 6 * fabs(Q - S) / (hs.b * hs.h * hs.h) + fabs(hs.U) / hs.h;
-	ts = a->tau_y + a->K * pow(g, a->n);
+	ts = a->tau_y + a->K * pw(g, a->n);
 	if (!isfinite(p0) || !isfinite(C0)) {
 		p0 = 2 * ts / hs.h;
 		C0 = 0.5 * p0 * cx_rm2(a);
