@@ -35,7 +35,7 @@
  *   F1 = U + integral of gamma dr = u(ro) = 0,
  *   F2 = pi ((ro^2 - ri^2) U + integral of (ro^2 - r^2) gamma dr) - Q = 0,
  * solved by flow2.h with th = C/rm (a stress; rm = (ri + ro)/2) from the
- * slit approximation.
+ * slit approximation corrected to first order in the gap (thin_start()).
  */
 #include <float.h>
 #include <math.h>
@@ -1080,6 +1080,15 @@ thin_layer(const struct annulus *a, const double (*rc)[2], double P,
 	}
 }
 
+/* the stress s1 of a wall sheared at s0 is beyond twice its excess */
+static int
+far_wall(double s0, double s1, double ty)
+{
+	double ex = fabs(s0) - ty;
+
+	return ex > 0 && !(fabs(s1 - s0) <= 2 * ex);
+}
+
 /*
  * The start from the slit approximation's solution t (y from the outer
  * wall; tw0 - p'y = -tau), corrected to first order in h/rm.  With
@@ -1098,7 +1107,8 @@ thin_layer(const struct annulus *a, const double (*rc)[2], double P,
  * with no plug is the difference of two layers from the edge where the
  * stress would reach the yield, or where that is farther than h from the
  * gap, 4-node Gauss-Legendre in y.  Where there is no such correction (no
- * flow, p' = 0, a non-finite step), the slit's p' and start_C().
+ * flow, p' = 0, a non-finite step, a step beyond the linearisation: see
+ * far_wall()), the slit's p' and start_C().
  */
 static void
 thin_start(struct annulus *a, const struct thin *t, double *p0,
@@ -1106,9 +1116,9 @@ thin_start(struct annulus *a, const struct thin *t, double *p0,
 {
 	const double (*rc)[2] = gj(&a->rules, 0);
 	double h = a->ro - a->ri, H = 0.5 * h, rm = 0.5 * (a->ri + a->ro),
-	    c = a->rules.c, K = a->K, p = t->p, P = fabs(p), sm = t->tw0 - p * H,
-	    m[6] = { 0, 0, 0, 0, 0, 0 }, v[7], y, s, u, F, ze, g0, gh, s0, sh,
-	    det, dsm, dp;
+	    c = a->rules.c, K = a->K, p = t->p, P = fabs(p),
+	    sm = t->tw0 - p * H, m[6] = { 0, 0, 0, 0, 0, 0 }, v[7], y, s, u,
+	    F, ze, g0, gh, s0, sh, det, dsm, dp;
 	int i;
 
 	*p0 = p;
@@ -1123,9 +1133,11 @@ thin_start(struct annulus *a, const struct thin *t, double *p0,
 		g0 = a->n == 1 ? P * t->y1 / K : t->g0;
 		gh = a->n == 1 ? P * t->hy2 / K : t->gh;
 		if (t->y1 > 0)
-			thin_layer(a, rc, P, t->y1 - H, t->y1, -1, g0, s0, 1, m);
+			thin_layer(a, rc, P, t->y1 - H, t->y1, -1, g0, s0, 1,
+			    m);
 		if (t->hy2 > 0)
-			thin_layer(a, rc, P, t->y2 - H, t->hy2, 1, gh, sh, 1, m);
+			thin_layer(a, rc, P, t->y2 - H, t->hy2, 1, gh, sh, 1,
+			    m);
 	} else {
 		/* sigma = +-tau_y at y = ze + H: beyond the gap, or (tau_y
 		 * = 0) in it */
@@ -1169,8 +1181,17 @@ thin_start(struct annulus *a, const struct thin *t, double *p0,
 	dp = (v[0] * (v[5] - v[6] / rm) - v[2] * v[4]) / det;
 	if (!isfinite(dsm) || !isfinite(dp))
 		return;
-	*p0 = p + dp;
-	*C0 = rm * (0.5 * *p0 * rm - (sm + dsm));
+	/* a linearisation, so not where it moves a sheared wall's stress by
+	 * more than twice its excess over the yield (a layer just above the
+	 * yield beside a change of order stress times h/rm; a thick annulus,
+	 * where a change of sm reaches the inner wall times rm/ri) */
+	p = p + dp;
+	s = rm * (0.5 * p * rm - (sm + dsm));
+	if (far_wall(t->tw0, 0.5 * p * a->ro - s / a->ro, a->tau_y) ||
+	    far_wall(-t->twh, 0.5 * p * a->ri - s / a->ri, a->tau_y))
+		return;
+	*p0 = p;
+	*C0 = s;
 }
 
 int

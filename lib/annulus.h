@@ -82,8 +82,8 @@ int	annulus_check(const struct annulus *);
 /*
  * Forward: p' and the state for flow rate Q, m^3/s.  The _slit form also
  * gives the slit approximation's p' (hb_dpdx(), or slit_dpdx() for
- * n = 1, on annulus_slit()), which is the start of the solve; NULL: not
- * wanted.
+ * n = 1, on annulus_slit()), from which the solve starts (annulus_start()
+ * below); NULL: not wanted.
  */
 int	annulus_dpdx(struct annulus *, double Q, struct annulus_state *);
 int	annulus_dpdx_slit(struct annulus *, double Q, struct annulus_state *,

@@ -515,9 +515,9 @@ test_start(void)
 		CHECK_MSG(e[10] <= e[6] / 40 + 1e-13, "fluid %d: %g after %g",
 		    f, e[10], e[6]);
 		if (a.U != 0)
-			CHECK_MSG(es[10] >= es[6] / 20 && e[10] <= 1e-3 * es[10],
-			    "fluid %d: the slit's %g after %g", f, es[10],
-			    es[6]);
+			CHECK_MSG(es[10] >= es[6] / 20 &&
+			    e[10] <= 1e-3 * es[10], "fluid %d: the slit's %g "
+			    "after %g", f, es[10], es[6]);
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && ntype[4]);
 }
@@ -1180,6 +1180,61 @@ test_misc(void)
 	CHECK(isnan(hb_eta_equiv(2, 0.5, 0)));
 }
 
+/*
+ * Flows where the first-order start is no start (a review's cases): a
+ * sheared layer just over the yield beside a curvature correction of
+ * order stress times h/rm (A, and B, a nearly plastic Bingham fluid, as
+ * the Bingham comparison makes one), and thick annuli whose corrected
+ * mid-gap stress reaches the inner wall times rm/ri (D, E).  Before the
+ * guard A and B came out 0.36 % and 0.05 % off, D and E unsolved.  The
+ * expected values are the review's 40-digit mpmath solutions of the
+ * profile; E's is a solve at all, to the residual.
+ */
+static void
+test_start_guard(void)
+{
+	static const double c[][8] = {	/* Q, U, tau_y, K, ri, ro, n, dpdx */
+		{ 2.6766243435680633e-15, 0.000113061205893988,
+		  14483.296621153628, 0.032758451263914176,
+		  0.0093591384010155571, 0.0099980868012253532,
+		  0.056518357654236656, -6824003.61842 },
+		{ 6.5505188636688394e-09, 6.5434631743742049,
+		  2812.5924015895794, 2.0760391681935137e-12,
+		  0.069390614729397726, 0.070490160873119351, 1,
+		  -532073.15487 },
+		{ -1.2103366908732651e-11, -1.5455427044612595,
+		  19318.633773638801, 0.0034737222896193483,
+		  1.0610358915677755e-09, 3.2525255491703265e-05,
+		  0.085223086127216768, -1187878409.8584576 },
+		{ 8.3570094789677547e-09, 0.00013438413659357454,
+		  21517.750492169904, 0.019035979033006648,
+		  4.9441307835256455e-05, 0.66291802965048163,
+		  0.061937028534397434, NAN }
+	};
+	/* A and B are ill-conditioned: a few 1e-8 of p' is what the
+	 * residual's 1e-12 fixes */
+	static const double tol[] = { 1e-8, 1e-7, 1e-12, 0 };
+	static struct annulus a;
+	struct annulus_state st;
+	int i;
+
+	for (i = 0; i < 4; i++) {
+		a.U = c[i][1];
+		a.tau_y = c[i][2];
+		a.K = c[i][3];
+		a.ri = c[i][4];
+		a.ro = c[i][5];
+		a.n = c[i][6];
+		a.rules.c = 0;
+		CHECK_MSG(annulus_dpdx(&a, c[i][0], &st) == SLIT_OK, "case %d",
+		    i);
+		CHECK(annulus_residual(&a, c[i][0], &st) <= 1e-12);
+		if (!isnan(c[i][7]))
+			CHECK_MSG(fabs(st.dpdx / c[i][7] - 1) <= tol[i],
+			    "case %d: %.17g", i, st.dpdx);
+	}
+}
+
 int
 main(int argc, char **argv)
 {
@@ -1205,5 +1260,6 @@ main(int argc, char **argv)
 	test_hb_fixed_wide();
 	test_hb_near_yield();
 	test_hb_wall_plug();
+	test_start_guard();
 	return check_report(argv[0]);
 }
