@@ -9,7 +9,10 @@
  * Buckingham-Reiner for a pipe, the slit as the annulus thins, and an
  * independent integration of the shear rate from the state's p' and C
  * alone (tanh-sinh in long double between edges found here by
- * bisection).  Round trips of every inverse; the inputs refused.
+ * bisection), HB slits with a plug on a wall built from their solution,
+ * the order in the gap of the annulus's first-order start, and a
+ * review's 40-digit solutions.  Round trips of every inverse; the inputs
+ * refused.
  */
 #include <float.h>
 #include <math.h>
