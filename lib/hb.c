@@ -471,6 +471,8 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 	S = 0.5 * s->b * s->h * s->U;
 	g = 6 * fabs(Q - S) / (s->b * s->h * s->h) + fabs(s->U) / s->h;
 	hb_bingham_slit(s, hb_eta_equiv(s->K, s->n, g), &bs);
+	/* the stress scale tau_y + K g^n */
+	ts = s->tau_y + (isfinite(bs.eta) ? g * bs.eta : s->K * pow(g, s->n));
 	p0 = t0 = NAN;
 	if ((s->n == 1 || wall_plug(s, Q, &p0, &t0) != 0) &&
 	    slit_dpdx_start(&bs, Q, &bst) == SLIT_OK) {
@@ -503,7 +505,6 @@ hb_dpdx(const struct hb_slit *s, double Q, struct hb_state *st)
 		t0 = 0.5 * p0 * s->h;
 	if (!isfinite(p0) || !isfinite(t0))
 		p0 = t0 = 0;
-	ts = s->tau_y + s->K * pow(g, s->n);
 	ps = flow2_pscale(p0, 2 * ts / s->h);
 	if (!(ts > 0))
 		ts = ps = 1;
