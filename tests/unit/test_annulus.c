@@ -1238,31 +1238,55 @@ test_start_guard(void)
 	}
 }
 
+/*
+ * Each test starts its own random stream (the seeds are where one
+ * stream stood when the tests ran in one sequence, so their cases are
+ * those they were written against), so that adding, removing or
+ * reordering tests changes no other test's cases.
+ */
 int
 main(int argc, char **argv)
 {
 	(void)argc;
 	check_seed(0x2545f4914f6cdd1dULL);
 	test_quad();
+	check_seed(0x2545f4914f6cdd1dULL);
 	test_misc();
+	check_seed(0x2545f4914f6cdd1dULL);
 	test_hb_fixed();
+	check_seed(0x564113b9fa341606ULL);
 	test_hb_bingham();
+	check_seed(0xb2287be6cc9f7f56ULL);
 	test_hb_sliding();
+	check_seed(0x6326e6cf012017e2ULL);
 	test_newtonian();
+	check_seed(0xdc1ff2d9f9f281cbULL);
 	test_buckingham();
+	check_seed(0xdc1ff2d9f9f281cbULL);
 	test_thin();
+	check_seed(0xdc1ff2d9f9f281cbULL);
 	test_start();
+	check_seed(0xdc1ff2d9f9f281cbULL);
 	test_independent(0);
+	check_seed(0xa5b3febc3ae8be8eULL);
 	test_roundtrips();
+	check_seed(0x9d0651cba694fea9ULL);
 	test_refused();
-	/* last, so that the cases above see the random numbers they did */
+	check_seed(0x9d0651cba694fea9ULL);
 	test_independent(1);
+	check_seed(0xabe6b176d623dd17ULL);
 	test_independent(2);
+	check_seed(0x8c57b291daaf3680ULL);
 	test_independent(3);
+	check_seed(0x658d993d3d7f8c22ULL);
 	test_scale_overflow();
+	check_seed(0x658d993d3d7f8c22ULL);
 	test_hb_fixed_wide();
+	check_seed(0x4bfde24ab0a61316ULL);
 	test_hb_near_yield();
+	check_seed(0xb85f07e79675c989ULL);
 	test_hb_wall_plug();
+	check_seed(0xd6476480b1a53a22ULL);
 	test_start_guard();
 	return check_report(argv[0]);
 }
