@@ -79,8 +79,9 @@ check_rel(double got, double want, double tol, const char *what,
 
 /*
  * check_urand: uniform on [0, 1), xorshift64, so the same numbers on
- * every machine; a program that uses it calls check_seed(S) first (S not
- * 0), each its own S.
+ * every machine; a program that uses it calls check_seed(S) (S not 0)
+ * before each test that draws, each test its own S, so that no test's
+ * cases depend on which tests ran before it.
  */
 static unsigned long long check_rng = 0x9e3779b97f4a7c15ULL;
 

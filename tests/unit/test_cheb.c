@@ -1042,26 +1042,47 @@ test_cv(void)
 		}
 }
 
+/*
+ * Each test starts its own random stream (the seeds are where one
+ * stream stood when the tests ran in one sequence, so their cases are
+ * those they were written against), so that adding, removing or
+ * reordering tests changes no other test's cases.
+ */
 int
 main(int argc, char **argv)
 {
 	(void)argc;
-	check_seed(0x9E3779B97F4A7C15ULL);
+	check_seed(0x9e3779b97f4a7c15ULL);
 	test_basis();
+	check_seed(0x9e3779b97f4a7c15ULL);
 	test_grid_coef();
+	check_seed(0x80ae2120826571deULL);
 	test_shepard_direct();
+	check_seed(0xd4a6fbbb463c77d3ULL);
 	test_shepard_on_node();
+	check_seed(0xd4a6fbbb463c77d3ULL);
 	test_lsq_recover();
+	check_seed(0xc1332c82d51fc202ULL);
 	test_lsq_vs_qr();
+	check_seed(0xbe7bcb1f55ea2617ULL);
 	test_lsq_illcond();
+	check_seed(0xbe7bcb1f55ea2617ULL);
 	test_constant();
+	check_seed(0x3468e8c51afd1f5eULL);
 	test_duplicates();
+	check_seed(0xcb7a95631f96c52dULL);
 	test_threads();
+	check_seed(0xd0b517ad00cf8ae8ULL);
 	test_partial();
+	check_seed(0x640be5cef62da257ULL);
 	test_partial_stream();
+	check_seed(0x2750808d603b13d5ULL);
 	test_model_file();
+	check_seed(0xdbe42245040593cfULL);
 	test_model_errors();
+	check_seed(0xdbe42245040593cfULL);
 	test_eval();
+	check_seed(0xfb8bbdf3eeadc9c7ULL);
 	test_cv();
 	return check_report(argv[0]);
 }

@@ -180,14 +180,23 @@ test_real(void)
 	    "from %.2f to %.2f\n", nfit, nmin, nmax);
 }
 
+/*
+ * Each test starts its own random stream (the seeds are where one
+ * stream stood when the tests ran in one sequence, so their cases are
+ * those they were written against), so that adding, removing or
+ * reordering tests changes no other test's cases.
+ */
 int
 main(int argc, char **argv)
 {
 	(void)argc;
 	check_seed(0x853c49e6748fea9bULL);
 	test_exact();
+	check_seed(0x85e181e88e529f93ULL);
 	test_noise();
+	check_seed(0x7132d8074c1403b0ULL);
 	test_bingham();
+	check_seed(0x7132d8074c1403b0ULL);
 	test_real();
 	return check_report(argv[0]);
 }

@@ -219,18 +219,31 @@ test_qr_rank(void)
 	CHECK(linalg_qr_lsq(A, 2, 3, b, x, NULL, NULL, w) != 0);
 }
 
+/*
+ * Each test starts its own random stream (the seeds are where one
+ * stream stood when the tests ran in one sequence, so their cases are
+ * those they were written against), so that adding, removing or
+ * reordering tests changes no other test's cases.
+ */
 int
 main(int argc, char **argv)
 {
 	(void)argc;
-	check_seed(88172645463325252ULL);
+	check_seed(0x139408dcbbf7a44ULL);
 	test_chol();
+	check_seed(0x9480583abdfb5837ULL);
 	test_chol_singular();
+	check_seed(0x9480583abdfb5837ULL);
 	test_rcond_diag();
+	check_seed(0x9480583abdfb5837ULL);
 	test_rcond_hilbert();
+	check_seed(0x9480583abdfb5837ULL);
 	test_qr_exact();
+	check_seed(0x6a01074de3fa4927ULL);
 	test_qr_line();
+	check_seed(0x5779c0dc7b0e8c20ULL);
 	test_qr_cond();
+	check_seed(0x5779c0dc7b0e8c20ULL);
 	test_qr_rank();
 	return check_report(argv[0]);
 }

@@ -1098,22 +1098,39 @@ test_misc(void)
 	    0.5 * 0.04 * 9 / (3 * 4), 1e-13);
 }
 
+/*
+ * Each test starts its own random stream (the seeds are where one
+ * stream stood when the tests ran in one sequence, so their cases are
+ * those they were written against), so that adding, removing or
+ * reordering tests changes no other test's cases.
+ */
 int
 main(int argc, char **argv)
 {
 	(void)argc;
 	check_seed(0x9e3779b97f4a7c15ULL);
 	test_roots();
+	check_seed(0x9e3779b97f4a7c15ULL);
 	test_newtonian();
+	check_seed(0x31a5178164b2134fULL);
 	test_cubic();
+	check_seed(0x31a5178164b2134fULL);
 	test_T_of_P();
+	check_seed(0x31a5178164b2134fULL);
 	test_quintic();
+	check_seed(0x31a5178164b2134fULL);
 	test_other_types();
+	check_seed(0x31a5178164b2134fULL);
 	test_records();
+	check_seed(0x8966acd6c166e7ffULL);
 	test_extremes();
+	check_seed(0x8966acd6c166e7ffULL);
 	test_special();
+	check_seed(0x8966acd6c166e7ffULL);
 	test_inverses();
+	check_seed(0x65a3313cbf1613d5ULL);
 	test_approx_table();
+	check_seed(0x65a3313cbf1613d5ULL);
 	test_misc();
 	return check_report(argv[0]);
 }
