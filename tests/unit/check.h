@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 static long check_npass, check_nfail;
 
@@ -81,14 +82,21 @@ check_rel(double got, double want, double tol, const char *what,
  * check_urand: uniform on [0, 1), xorshift64, so the same numbers on
  * every machine; a program that uses it calls check_seed(S) (S not 0)
  * before each test that draws, each test its own S, so that no test's
- * cases depend on which tests ran before it.
+ * cases depend on which tests ran before it.  CHECK_SEED=X in the
+ * environment (a number, strtoull's base 0) XORs X into every S: other
+ * random cases, to see which checks hold only for the usual ones (make
+ * check never sets it).
  */
 static unsigned long long check_rng = 0x9e3779b97f4a7c15ULL;
 
 static inline void
 check_seed(unsigned long long s)
 {
-	check_rng = s;
+	const char *x = getenv("CHECK_SEED");
+
+	if (x != NULL)
+		s ^= strtoull(x, NULL, 0);
+	check_rng = s != 0 ? s : 0x9e3779b97f4a7c15ULL;
 }
 
 static inline double

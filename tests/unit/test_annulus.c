@@ -19,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <string.h>
 
 #include "annulus.h"
 #include "check.h"
@@ -647,6 +648,21 @@ integrate(const struct annulus *a, long double p, long double C,
 			bp[nb++] = bisect_t(lo, hi, cur, 0);
 		}
 		prev = cur;
+	}
+	/* the least |tau| where p' and C have opposite signs (|tau| = |p'|r/2
+	 * + |C|/r, least at r^2 = 2|C/p'|): a shear rate that nearly
+	 * vanishes there, with no plug, is a near singularity between the
+	 * breakpoints above */
+	if (p * C < 0 && nb < 15) {
+		z = sqrtl(-2 * C / p);
+		if (z > bp[0] && z < a->ro) {
+			for (j = 0; j < nb && bp[j] < z; j++)
+				;
+			memmove(bp + j + 1, bp + j, (size_t)(nb - j) *
+			    sizeof(bp[0]));
+			bp[j] = z;
+			nb++;
+		}
 	}
 	bp[nb++] = a->ro;
 	/* pieces far longer than their distance from the axis (the 1/r of
