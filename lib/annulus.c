@@ -443,13 +443,15 @@ static void
 gl_sigma(const struct geo *g, int outer, double s, double a, double b,
     double *v, int depth)
 {
-	double h, t, wt;
+	double h, t, wt, r;
 	int k, i;
 
-	/* the branch point of 1/S, and the zero of (t/K)^c at t = 0 */
-	k = rule_max(pick(rho(a, b, g->zr, g->zi)), pick_from(rho(a, b, 0, 0),
-	    g->ru->zero, ANN_NRULES));
-	if (k < 0 && depth < MAXDEPTH) {
+	/* the branch point of 1/S, and the zero of (t/K)^c at t = 0; a NaN
+	 * rho is not split (it would split every panel, 2^MAXDEPTH) */
+	r = rho(a, b, g->zr, g->zi);
+	k = rule_max(pick(r), pick_from(rho(a, b, 0, 0), g->ru->zero,
+	    ANN_NRULES));
+	if (k < 0 && depth < MAXDEPTH && !isnan(r)) {
 		gl_sigma(g, outer, s, a, 0.5 * (a + b), v, depth + 1);
 		gl_sigma(g, outer, s, 0.5 * (a + b), b, v, depth + 1);
 		return;
@@ -603,7 +605,8 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	k = rule_max(pick_from(rr, g->ru->zero, ANN_NRULES), pick_from(r0,
 	    g->ru->pole, ANN_NRULES));
 	m = 0.5 * (a + b);
-	if (k < 0 && depth < MAXDEPTH) {
+	/* (a NaN rho is not split: it would split every panel) */
+	if (k < 0 && depth < MAXDEPTH && !isnan(rr) && !isnan(r0)) {
 		gl_r(g, a, m, A, depth + 1, tI, tJ);
 		gl_r(g, m, b, A, depth + 1, tI, tJ);
 		return;
@@ -883,7 +886,8 @@ setup(struct annulus *a, double p, double C, struct geo *g, double *m)
 		/* the real branch point sb = sqrt(-2p'C) < tau_y: t = -delta,
 		 * delta = tau_y - sb = D^2/(tau_y + sb) */
 		sb = g->sb = sqrt(-2 * g->p * g->C);
-		g->zr = g->D2 >= 0 ? -g->D2 / (g->ty + sb) : 0;
+		g->zr = g->D2 >= 0 && g->ty + sb > 0 ? -g->D2 / (g->ty + sb) :
+		    0;
 		g->zi = 0;
 	}
 	return 0;
@@ -1339,8 +1343,13 @@ at_p(struct annulus *a, double p, double th0, struct annulus_state *st,
 		*th = t;
 	*Q = ev.F2;
 	mkstate(a, p, t * cx.rm, st);
-	if (st->type == SLIT_NO_FLOW || (a->U == 0 && ev.F2 == 0 &&
-	    a->tau_y > 0)) {
+	/* fixed walls hold the material where the pressure's force on it,
+	 * p' pi (ro^2 - ri^2), is within what the yield stress on both walls
+	 * can bear, 2 pi (ri + ro) tau_y: |p'|(ro - ri)/2 <= tau_y, as the
+	 * slit's |p'|h <= 2 tau_y (F1 = 0 along a whole range of C there, any
+	 * of which the root may land on, one a layer of 1e-17 m beside it) */
+	if (st->type == SLIT_NO_FLOW || (a->U == 0 && a->tau_y > 0 &&
+	    (ev.F2 == 0 || fabs(p) * (a->ro - a->ri) <= 2 * a->tau_y))) {
 		no_flow(a, p, st);
 		*Q = 0;
 	}

@@ -1255,6 +1255,75 @@ test_start_guard(void)
 }
 
 /*
+ * A review's two inverse cases.  A power-law fluid dragged by the inner
+ * wall, whose K the scan took through a point with C = -0 and tau_y = 0:
+ * the branch point was 0/0 there, every panel split to the depth, and
+ * --solve K never returned (K from a 30-digit mpmath integration of the
+ * profile).  And fixed walls that hold the material, |p'|(ro - ri)/2 <=
+ * tau_y, whose flow came out as 4.7e-52 m^3/s, a plug on a wall, and
+ * whose K with Q = 0 as "too large" rather than not determined; then
+ * held and flowing annuli at random either side of that force balance.
+ */
+static void
+test_inverse_review(void)
+{
+	static struct annulus a;
+	struct annulus_state st;
+	double x, m;
+	int i, r, held;
+
+	a.ri = 0.005;
+	a.ro = 0.015;
+	a.U = 0.0052607489612600256;
+	a.n = 0.7291015412771662;
+	a.tau_y = 0;
+	a.K = 1;
+	a.rules.c = 0;
+	r = annulus_solve_K(&a, -0.010945551896743714689,
+	    -462527.6670764413, &x, &st);
+	CHECK(r == SLIT_OK);
+	CHECK_NEAR(x / 2.539952650105126, 1, 1e-9);
+
+	a.ri = 0.019;
+	a.ro = 0.028999999999999998;
+	a.U = 0;
+	a.tau_y = 3841.2037082466404;
+	a.K = 0.27602921402500236;
+	a.n = 0.3329338285089828;
+	a.rules.c = 0;
+	CHECK(annulus_solve_Q(&a, 720682.7869704295, &x, &st) == SLIT_OK);
+	CHECK(x == 0 && st.type == SLIT_NO_FLOW);
+	CHECK(annulus_solve_K(&a, 0, 720682.7869704295, &x, &st) ==
+	    SLIT_ENOTUNIQUE);
+
+	for (i = 0; i < 400; i++) {
+		a.ro = 0.005 + 0.05 * check_urand();
+		a.ri = a.ro * (0.05 + 0.94 * check_urand());
+		a.K = 0.01 + 2 * check_urand();
+		a.n = 0.2 + 1.8 * check_urand();
+		a.tau_y = 10 + 5000 * check_urand();
+		/* |p'| from 0.5 to 0.999999 of the holding limit, or 1.01 to
+		 * 2 times it */
+		held = i % 2 == 0;
+		m = held ? 0.5 + 0.499999 * check_urand() : 1.01 +
+		    check_urand();
+		m *= (check_urand() < 0.5 ? -1 : 1) * 2 * a.tau_y / (a.ro -
+		    a.ri);
+		r = annulus_solve_Q(&a, m, &x, &st);
+		CHECK(r == SLIT_OK);
+		if (held)
+			CHECK_MSG(x == 0 && st.type == SLIT_NO_FLOW, "held: Q "
+			    "%g, type %d", x, st.type);
+		else
+			CHECK_MSG(x != 0 && (x > 0) == (m > 0) && st.type !=
+			    SLIT_NO_FLOW, "flowing: Q %g, type %d", x,
+			    st.type);
+	}
+	printf("annulus, the review's inverses: K of a power law dragged, "
+	    "held annuli at random\n");
+}
+
+/*
  * Each test starts its own random stream (the seeds are where one
  * stream stood when the tests ran in one sequence, so their cases are
  * those they were written against), so that adding, removing or
@@ -1304,5 +1373,7 @@ main(int argc, char **argv)
 	test_hb_wall_plug();
 	check_seed(0xd6476480b1a53a22ULL);
 	test_start_guard();
+	check_seed(0x6a09e667f3bcc909ULL);
+	test_inverse_review();
 	return check_report(argv[0]);
 }
