@@ -654,11 +654,6 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 		hb_solve_Q(&w, dpdx, &Q0, st);
 		return SLIT_ENOTUNIQUE;
 	}
-	if (q >= Q0 - sc) {
-		*tau_y = 0;
-		hb_solve_Q(&w, dpdx, &Q0, st);
-		return SLIT_OK;
-	}
 	a = pow((c + 1) * fabs(U) / k, 1 / (c + 1));
 	ts = p * (s->h - a) / 2;
 	if (U > 0)
@@ -667,6 +662,13 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 		Qinf = s->b * (U * a + k * pow(a, c + 2) / (c + 2));
 	else
 		Qinf = 0;
+	if (q >= Q0 - sc) {
+		*tau_y = 0;
+		hb_solve_Q(&w, dpdx, &Q0, st);
+		/* (every tau_y fits where the plug's flow matches too: the
+		 * yield stress moves the flow by less than the tolerance) */
+		return q <= Qinf + sc ? SLIT_ENOTUNIQUE : SLIT_OK;
+	}
 	if (q < Qinf - sc)
 		return slit_too_high(d0, dpdx);
 	if (q <= Qinf + sc) {

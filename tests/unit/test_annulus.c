@@ -1319,8 +1319,26 @@ test_inverse_review(void)
 			    SLIT_NO_FLOW, "flowing: Q %g, type %d", x,
 			    st.type);
 	}
+	/*
+	 * And a slit of other random draws (CHECK_SEED): dragged by its
+	 * wall with a plug on it, whose flow moves with tau_y by less than
+	 * 1e-12, tau_y came back as 0, unique, from a flow made at 6511.6 Pa
+	 * (any tau_y fits to the tolerance: not determined, from 0).
+	 */
+	{
+		struct hb_slit hs = { 0.085257590056461607, 6511.6039574106799,
+		    0.94584980377189698, 0.24025606828509252,
+		    0.0017692257483655381, 0.23138410901981782 };
+		struct hb_state hst;
+		double Q = 2.9267482173125082e-05;
+
+		CHECK(hb_dpdx(&hs, Q, &hst) == SLIT_OK);
+		r = hb_solve_tau_y(&hs, Q, hst.dpdx, &x, &hst);
+		CHECK_MSG(r == SLIT_ENOTUNIQUE || (r == SLIT_OK && fabs(x /
+		    6511.6039574106799 - 1) <= 1e-6), "r %d tau_y %g", r, x);
+	}
 	printf("annulus, the review's inverses: K of a power law dragged, "
-	    "held annuli at random\n");
+	    "held annuli at random; a slit's tau_y not determined\n");
 }
 
 /*
