@@ -687,14 +687,97 @@ integrate(const struct annulus *a, long double p, long double C,
  * sliding wall (mode 3), where p' can be 1e3 times the slit's and the
  * nested route's first step once landed 1e6 times beyond it.
  */
+/* an annulus's fluid, geometry and wall speed */
 static void
-test_independent(int mode)
+ann_set(struct annulus *a, double n, double ri, double ro, double K,
+    double tau_y, double U)
+{
+	a->n = n;
+	a->ri = ri;
+	a->ro = ro;
+	a->K = K;
+	a->tau_y = tau_y;
+	a->U = U;
+}
+
+/* one annulus of test_independent() against integrate() */
+static void
+independent_one(struct annulus *a0, double Q, int *ntype, double *emax)
 {
 	static struct annulus a;
 	struct annulus_state st;
 	long double uro, Qi, S, u2, Q2, S2, u3, Q3;
-	double Q, eu, eq, tol, kap, u, tau, g, emax = 0;
-	int i, r, ntype[5] = { 0 };
+	double eu, eq, tol, kap, u, tau, g;
+	int r;
+
+	a = *a0;
+	r = annulus_dpdx(&a, Q, &st);
+	CHECK(r == SLIT_OK);
+	if (r != SLIT_OK)
+		return;
+	ntype[st.type]++;
+	integrate(&a, st.dpdx, st.C, &uro, &Qi, &S);
+	/* the conditioning: how much the rounding of p' and C alone
+	 * moves the integrals */
+	integrate(&a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
+	integrate(&a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
+	kap = (double)((fabsl(u2 - uro) + fabsl(u3 - uro)) * 1e9L /
+	    (fabs(a.U) + S));
+	tol = 1e-12 + 8 * DBL_EPSILON * kap;
+	eu = (double)(fabsl(uro) / (fabs(a.U) + S));
+	CHECK_MSG(eu <= tol, "u(ro) %g, type %d, n %g", eu, st.type,
+	    a.n);
+	kap = (double)((fabsl(Q2 - Qi) + fabsl(Q3 - Qi)) * 1e9L /
+	    fabs(Q));
+	eq = (double)(fabsl(Qi - Q) / (fabs(Q) + PI * (a.ro - a.ri) *
+	    (a.ro + a.ri) * fabs(a.U)));
+	CHECK_MSG(eq <= 1e-12 + 8 * DBL_EPSILON * kap, "Q %g, type "
+	    "%d", eq, st.type);
+	if (eu > *emax)
+		*emax = eu;
+	if (eq > *emax)
+		*emax = eq;
+	/* the profile of the library against the walls and the law */
+	annulus_profile_at(&a, &st, a.ri, &u, &tau, &g);
+	CHECK_NEAR(u, a.U, 1e-12);
+	CHECK_NEAR(tau, st.tau_wi, 1e-12);
+	annulus_profile_at(&a, &st, a.ro, &u, &tau, &g);
+	CHECK(fabs(u) <= 1e-9 * (fabs(a.U) + (double)S / (a.ro - a.ri)
+	    * (a.ro - a.ri)));
+	CHECK_NEAR(-tau, st.tau_wo, 1e-12);
+	/* the law, to the rounding of |tau| - tau_y */
+	Pt = st.dpdx;
+	Ct = st.C;
+	annulus_profile_at(&a, &st, 0.7 * a.ri + 0.3 * a.ro, &u, &tau,
+	    &g);
+	kap = fabs(tau) - a.tau_y > 0 ? (fabs(0.5 * st.dpdx * (0.7 *
+	    a.ri + 0.3 * a.ro)) + fabs(st.C / (0.7 * a.ri + 0.3 *
+	    a.ro)) + a.tau_y) / (fabs(tau) - a.tau_y) / a.n : 0;
+	CHECK_NEAR(g, (double)gam_t(0.7 * a.ri + 0.3 * a.ro),
+	    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
+}
+
+static void
+test_independent(int mode)
+{
+	/* the least common type, a plug on the sliding wall, at least once
+	 * in each set however the draws fall: HB, Bingham, nearly plastic */
+	static const double pmw[3][7] = {	/* Q, U, tau_y, K, ri, ro, n */
+		{ 3.5518669224966839e-05, 0.11502482269658933,
+		    3691.0002649254166, 0.77897150593296227,
+		    0.043761032326518658, 0.045376422293659499,
+		    1.6010276374411898 },
+		{ -8.6660591873652886e-05, -0.2047622114162716,
+		    4637.1695234613353, 0.37084329912478259,
+		    0.003758039595683208, 0.012476570670249206, 1 },
+		{ 1.5086637140754518e-05, 0.075749289158614966,
+		    4972.8585057765522, 1.0890370242106902,
+		    0.020721125869366516, 0.022206404156613353,
+		    0.089136777417332308 },
+	};
+	static struct annulus a;
+	double Q, emax = 0;
+	int i, ntype[5] = { 0 };
 
 	for (i = 0; i < (mode == 2 ? 1000 : mode == 3 ? 300 : 400); i++) {
 		a.ro = 0.005 + 0.05 * check_urand();
@@ -722,50 +805,12 @@ test_independent(int mode)
 			else
 				a.ri = a.ro * 1e-4 * (0.01 + check_urand());
 		}
-		r = annulus_dpdx(&a, Q, &st);
-		CHECK(r == SLIT_OK);
-		if (r != SLIT_OK)
-			continue;
-		ntype[st.type]++;
-		integrate(&a, st.dpdx, st.C, &uro, &Qi, &S);
-		/* the conditioning: how much the rounding of p' and C alone
-		 * moves the integrals */
-		integrate(&a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
-		integrate(&a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
-		kap = (double)((fabsl(u2 - uro) + fabsl(u3 - uro)) * 1e9L /
-		    (fabs(a.U) + S));
-		tol = 1e-12 + 8 * DBL_EPSILON * kap;
-		eu = (double)(fabsl(uro) / (fabs(a.U) + S));
-		CHECK_MSG(eu <= tol, "u(ro) %g, type %d, n %g", eu, st.type,
-		    a.n);
-		kap = (double)((fabsl(Q2 - Qi) + fabsl(Q3 - Qi)) * 1e9L /
-		    fabs(Q));
-		eq = (double)(fabsl(Qi - Q) / (fabs(Q) + PI * (a.ro - a.ri) *
-		    (a.ro + a.ri) * fabs(a.U)));
-		CHECK_MSG(eq <= 1e-12 + 8 * DBL_EPSILON * kap, "Q %g, type "
-		    "%d", eq, st.type);
-		if (eu > emax)
-			emax = eu;
-		if (eq > emax)
-			emax = eq;
-		/* the profile of the library against the walls and the law */
-		annulus_profile_at(&a, &st, a.ri, &u, &tau, &g);
-		CHECK_NEAR(u, a.U, 1e-12);
-		CHECK_NEAR(tau, st.tau_wi, 1e-12);
-		annulus_profile_at(&a, &st, a.ro, &u, &tau, &g);
-		CHECK(fabs(u) <= 1e-9 * (fabs(a.U) + (double)S / (a.ro - a.ri)
-		    * (a.ro - a.ri)));
-		CHECK_NEAR(-tau, st.tau_wo, 1e-12);
-		/* the law, to the rounding of |tau| - tau_y */
-		Pt = st.dpdx;
-		Ct = st.C;
-		annulus_profile_at(&a, &st, 0.7 * a.ri + 0.3 * a.ro, &u, &tau,
-		    &g);
-		kap = fabs(tau) - a.tau_y > 0 ? (fabs(0.5 * st.dpdx * (0.7 *
-		    a.ri + 0.3 * a.ro)) + fabs(st.C / (0.7 * a.ri + 0.3 *
-		    a.ro)) + a.tau_y) / (fabs(tau) - a.tau_y) / a.n : 0;
-		CHECK_NEAR(g, (double)gam_t(0.7 * a.ri + 0.3 * a.ro),
-		    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
+		independent_one(&a, Q, ntype, &emax);
+	}
+	for (i = mode == 2 ? 1 : mode == 3 ? 2 : 0; i < 3; i += 3) {
+		ann_set(&a, pmw[i][6], pmw[i][4], pmw[i][5], pmw[i][3],
+		    pmw[i][2], pmw[i][1]);
+		independent_one(&a, pmw[i][0], ntype, &emax);
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && (mode == 3 ||
 	    ntype[4]));
@@ -952,19 +997,6 @@ test_hb_near_yield(void)
 	}
 	printf("hb slit near the yield, n 0.05 to 30, independent integration: "
 	    "u(h) within %.2g of its terms, %d not solved\n", emax, bad);
-}
-
-/* an annulus's fluid, geometry and wall speed */
-static void
-ann_set(struct annulus *a, double n, double ri, double ro, double K,
-    double tau_y, double U)
-{
-	a->n = n;
-	a->ri = ri;
-	a->ro = ro;
-	a->K = K;
-	a->tau_y = tau_y;
-	a->U = U;
 }
 
 /*
