@@ -702,35 +702,33 @@ ann_set(struct annulus *a, double n, double ri, double ro, double K,
 
 /* one annulus of test_independent() against integrate() */
 static void
-independent_one(struct annulus *a0, double Q, int *ntype, double *emax)
+independent_one(struct annulus *a, double Q, int *ntype, double *emax)
 {
-	static struct annulus a;
 	struct annulus_state st;
 	long double uro, Qi, S, u2, Q2, S2, u3, Q3;
 	double eu, eq, tol, kap, u, tau, g;
 	int r;
 
-	a = *a0;
-	r = annulus_dpdx(&a, Q, &st);
+	r = annulus_dpdx(a, Q, &st);
 	CHECK(r == SLIT_OK);
 	if (r != SLIT_OK)
 		return;
 	ntype[st.type]++;
-	integrate(&a, st.dpdx, st.C, &uro, &Qi, &S);
+	integrate(a, st.dpdx, st.C, &uro, &Qi, &S);
 	/* the conditioning: how much the rounding of p' and C alone
 	 * moves the integrals */
-	integrate(&a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
-	integrate(&a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
+	integrate(a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
+	integrate(a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
 	kap = (double)((fabsl(u2 - uro) + fabsl(u3 - uro)) * 1e9L /
-	    (fabs(a.U) + S));
+	    (fabs(a->U) + S));
 	tol = 1e-12 + 8 * DBL_EPSILON * kap;
-	eu = (double)(fabsl(uro) / (fabs(a.U) + S));
+	eu = (double)(fabsl(uro) / (fabs(a->U) + S));
 	CHECK_MSG(eu <= tol, "u(ro) %g, type %d, n %g", eu, st.type,
-	    a.n);
+	    a->n);
 	kap = (double)((fabsl(Q2 - Qi) + fabsl(Q3 - Qi)) * 1e9L /
 	    fabs(Q));
-	eq = (double)(fabsl(Qi - Q) / (fabs(Q) + PI * (a.ro - a.ri) *
-	    (a.ro + a.ri) * fabs(a.U)));
+	eq = (double)(fabsl(Qi - Q) / (fabs(Q) + PI * (a->ro - a->ri) *
+	    (a->ro + a->ri) * fabs(a->U)));
 	CHECK_MSG(eq <= 1e-12 + 8 * DBL_EPSILON * kap, "Q %g, type "
 	    "%d", eq, st.type);
 	if (eu > *emax)
@@ -738,22 +736,22 @@ independent_one(struct annulus *a0, double Q, int *ntype, double *emax)
 	if (eq > *emax)
 		*emax = eq;
 	/* the profile of the library against the walls and the law */
-	annulus_profile_at(&a, &st, a.ri, &u, &tau, &g);
-	CHECK_NEAR(u, a.U, 1e-12);
+	annulus_profile_at(a, &st, a->ri, &u, &tau, &g);
+	CHECK_NEAR(u, a->U, 1e-12);
 	CHECK_NEAR(tau, st.tau_wi, 1e-12);
-	annulus_profile_at(&a, &st, a.ro, &u, &tau, &g);
-	CHECK(fabs(u) <= 1e-9 * (fabs(a.U) + (double)S / (a.ro - a.ri)
-	    * (a.ro - a.ri)));
+	annulus_profile_at(a, &st, a->ro, &u, &tau, &g);
+	CHECK(fabs(u) <= 1e-9 * (fabs(a->U) + (double)S / (a->ro - a->ri)
+	    * (a->ro - a->ri)));
 	CHECK_NEAR(-tau, st.tau_wo, 1e-12);
 	/* the law, to the rounding of |tau| - tau_y */
 	Pt = st.dpdx;
 	Ct = st.C;
-	annulus_profile_at(&a, &st, 0.7 * a.ri + 0.3 * a.ro, &u, &tau,
+	annulus_profile_at(a, &st, 0.7 * a->ri + 0.3 * a->ro, &u, &tau,
 	    &g);
-	kap = fabs(tau) - a.tau_y > 0 ? (fabs(0.5 * st.dpdx * (0.7 *
-	    a.ri + 0.3 * a.ro)) + fabs(st.C / (0.7 * a.ri + 0.3 *
-	    a.ro)) + a.tau_y) / (fabs(tau) - a.tau_y) / a.n : 0;
-	CHECK_NEAR(g, (double)gam_t(0.7 * a.ri + 0.3 * a.ro),
+	kap = fabs(tau) - a->tau_y > 0 ? (fabs(0.5 * st.dpdx * (0.7 *
+	    a->ri + 0.3 * a->ro)) + fabs(st.C / (0.7 * a->ri + 0.3 *
+	    a->ro)) + a->tau_y) / (fabs(tau) - a->tau_y) / a->n : 0;
+	CHECK_NEAR(g, (double)gam_t(0.7 * a->ri + 0.3 * a->ro),
 	    (1e-13 + 8 * DBL_EPSILON * kap) * fabs(g));
 }
 
@@ -1270,12 +1268,8 @@ test_start_guard(void)
 	int i;
 
 	for (i = 0; i < 4; i++) {
-		a.U = c[i][1];
-		a.tau_y = c[i][2];
-		a.K = c[i][3];
-		a.ri = c[i][4];
-		a.ro = c[i][5];
-		a.n = c[i][6];
+		ann_set(&a, c[i][6], c[i][4], c[i][5], c[i][3], c[i][2],
+		    c[i][1]);
 		a.rules.c = 0;
 		CHECK_MSG(annulus_dpdx(&a, c[i][0], &st) == SLIT_OK, "case %d",
 		    i);
