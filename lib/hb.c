@@ -654,14 +654,11 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 		hb_solve_Q(&w, dpdx, &Q0, st);
 		return SLIT_ENOTUNIQUE;
 	}
+	/* the plug on a wall (wall_plug()): on the sliding wall for U > 0,
+	 * the fixed one for U < 0, the layer a spanning |U| */
 	a = pow((c + 1) * fabs(U) / k, 1 / (c + 1));
 	ts = p * (s->h - a) / 2;
-	if (U > 0)
-		Qinf = s->b * (k * pow(a, c + 2) / (c + 2) + U * (s->h - a));
-	else if (U < 0)
-		Qinf = s->b * (U * a + k * pow(a, c + 2) / (c + 2));
-	else
-		Qinf = 0;
+	Qinf = s->b * U * (U > 0 ? s->h - a / (c + 2) : a / (c + 2));
 	if (q >= Q0 - sc) {
 		*tau_y = 0;
 		hb_solve_Q(&w, dpdx, &Q0, st);
