@@ -26,8 +26,9 @@ enum num_status { NUM_OK = 0, NUM_EMPTY, NUM_BAD, NUM_RANGE };
 int	num_parse(const char *s, size_t len, double *out);
 
 /*
- * Shortest decimal that reads back to exactly x (Ryu), written with a NUL
- * into buf (>= NUM_BUFSZ bytes); returns the length.  With d1.d2...dn x
+ * Shortest decimal that reads back to exactly x (Schubfach; among the
+ * shortest, the nearest), written with a NUL into buf (>= NUM_BUFSZ
+ * bytes); returns the length.  With d1.d2...dn x
  * 10^X the shortest digits, fixed notation when -4 <= X < 17 ("0.001",
  * "123.456", "10000000000000000"), otherwise scientific like %g ("1e-05",
  * "1.2345678901234568e+17").  NaN -> "nan", "inf", "-inf", "0", "-0".

@@ -1,5 +1,5 @@
 /*
- * Unit tests for lib/num.c: num_format (shortest round trip, Ryu),
+ * Unit tests for lib/num.c: num_format (shortest round trip),
  * num_format_prec (== printf %.*g) and num_parse (== strtod, strict
  * grammar).  Oracles are glibc's printf and strtod, which are exact.
  */
