@@ -191,7 +191,26 @@ test_hb_fixed_wide(void)
 	    "%.2g (1 + n) of the closed form\n", n, emax);
 }
 
-/* n = 1: the equations of hb.c are those of slit.c */
+/*
+ * n = 1: the equations of hb.c are those of slit.c.  The flow Q2 that
+ * hb_solve_Q() gives at slit.c's p' is off Q by what the two leave of
+ * their conditions.  slit.c verifies its u(h) = U and its flow to 1e-12
+ * of their terms; hb_solve_Q() solves u(h) = U for tau(0) (flow2.c's
+ * flow2_solve_th()) to 0.5 eps of its terms s1 and of r1, the error
+ * the rounding of the stresses themselves makes in it (flow2.h), and
+ * that rounding makes an error of about eps r2 in its flow.  An error
+ * dF1 in u(h) moves the flow at a fixed p' by k dF1, k = |dQ/dU| =
+ * |J11/J01| (by hb.c's Jacobian, from the wall shear rates), so
+ *   |Q2 - Q| <= 1e-12 (s2 + k s1) + 4 eps (r2 + k r1),
+ * (4 eps: the stopping rule's 0.5, the bracket's 2 and the evaluation's
+ * rounding), with the terms bounded from the wall shear rates g0, gh:
+ * s1 = |U| + h (|g0| + |gh|), s2 = |Q| + b h^2 (|g0| + |gh|)/2.  Where
+ * the stress exceeds tau_y by far less than its rounding (no plug, the
+ * wall dragging the whole gap at a stress a fraction of a pascal above
+ * tau_y) r, not s, sets the bound: there the error is about 1.4 eps r.
+ * Over CHECK_SEED 0 to 32 the largest |Q2 - Q| was 0.041 of the bound
+ * (at most 1.2e-11 of |Q| + |bhU/2|, where r sets it).
+ */
 static void
 test_hb_bingham(void)
 {
@@ -199,7 +218,8 @@ test_hb_bingham(void)
 	struct slit_state bs;
 	struct hb_slit s;
 	struct hb_state st;
-	double Q, Q2, e, emax = 0, S;
+	double Q, Q2, e, emax = 0, S, m, P, g, t0, J[2][2], k, bnd, f,
+	    fmax = 0;
 	int i, ntype[5] = { 0 };
 
 	for (i = 0; i < 20000; i++) {
@@ -223,6 +243,23 @@ test_hb_bingham(void)
 		e = fabs(Q2 - Q) / (fabs(Q) + fabs(S));
 		if (e > emax)
 			emax = e;
+		/* hb.c's Jacobian in the frame p' > 0 (fn(), pieces()) */
+		m = bs.dpdx < 0 ? -1 : 1;
+		P = fabs(bs.dpdx);
+		t0 = fabs(st.tau_w0) + b.tau_y;
+		g = fabs(st.gamma_w0) + fabs(st.gamma_wh);
+		J[0][0] = (b.h * m * st.gamma_wh - m * b.U) / P;
+		J[0][1] = (st.gamma_w0 - st.gamma_wh) * m / P;
+		J[1][0] = (b.b * b.h * m * b.U - 2 * m * Q2) / P;
+		J[1][1] = (b.h * m * st.gamma_w0 - m * b.U) * b.b / P;
+		k = fabs(J[1][1] / J[0][1]);
+		bnd = 1e-12 * (fabs(Q) + b.b * b.h * b.h * g / 2 + k *
+		    (fabs(b.U) + b.h * g)) + 4 * DBL_EPSILON *
+		    (fabs(J[1][0] * P) + fabs(J[1][1]) * t0 + k *
+		    (fabs(J[0][0] * P) + fabs(J[0][1]) * t0));
+		f = fabs(Q2 - Q) / bnd;
+		if (!(f <= fmax))
+			fmax = f;
 		CHECK(st.type == bs.type);
 		ntype[bs.type]++;
 		if (st.type != SLIT_NO_FLOW && st.type != SLIT_NO_PLUG) {
@@ -233,10 +270,12 @@ test_hb_bingham(void)
 		CHECK(hb_dpdx(&s, Q, &st) == SLIT_OK);
 		CHECK(st.type == bs.type);
 	}
-	CHECK_MSG(emax <= 1e-12, "Q off slit.c's by %g", emax);
+	CHECK_MSG(fmax <= 1, "Q off slit.c's by %g of the bound (%g of "
+	    "|Q| + |bhU/2|)", fmax, emax);
 	CHECK(ntype[1] > 0 && ntype[2] > 0 && ntype[3] > 0 && ntype[4] > 0);
-	printf("hb slit, n = 1: Q within %.2g of slit.c's (types %d %d %d "
-	    "%d)\n", emax, ntype[1], ntype[2], ntype[3], ntype[4]);
+	printf("hb slit, n = 1: Q within %.2g of slit.c's, %.2g of the bound "
+	    "(types %d %d %d %d)\n", emax, fmax, ntype[1], ntype[2],
+	    ntype[3], ntype[4]);
 }
 
 /*
@@ -248,6 +287,22 @@ test_hb_bingham(void)
  * (with the plug within the yield, p'(h - a) < 2 tau_y), U and Q made from
  * them in long double, the frame mirrored at random; hb_dpdx() must give
  * the p' and the type back.
+ *
+ * To the rounding of the data and of the stress: p' = K ((c+1)|U|/
+ * a^(c+1))^n with a = (c+2) h q on the fixed wall, (c+2) h (1 - q) on the
+ * sliding one, q = Q/(b h U), so d ln p' = kU d ln U + kQ d ln Q with
+ * |kU| = 2n + 1, kQ = n + 1 (fixed) or |kU| = |n - (n+1) w|, kQ = (n+1) w,
+ * w = q/(1 - q) = (c+2)h/a - 1 (sliding: up to 600, the cancellation of
+ * 1 - q).  U and Q rounded to double (eps/2 each) and flow2_solve()'s
+ * Newton run to its rounding floor (flow2.c's RES_DONE, 4e-16 of s + r,
+ * s about twice the terms: 3.6 eps of U and of Q) give about 4 eps
+ * (|kU| + kQ); and the rounding of tau(0) = tau_y + p'a (or p'(h - a) -
+ * tau_y), eps (tau_y + p'a), moves the edge a by that over p', p' by
+ * kt = (n+1)(tau_y + p'a)/(p'a) eps.  So p' within 8 eps (|kU| + kQ +
+ * kt).  (The 1e-12 verification of hb_dpdx() bounds p' only to 1e-12
+ * (|kU| + kQ + ...): this checks that the solver gets to its floor.)
+ * Over CHECK_SEED 0 to 32 the largest error was 0.37 of the bound (at
+ * most 1.3e-13, the sliding wall's w near 400).
  */
 static void
 test_hb_wall_plug(void)
@@ -255,7 +310,7 @@ test_hb_wall_plug(void)
 	struct hb_slit s;
 	struct hb_state st;
 	long double c, a, P, U, Q, m;
-	double emax = 0, e;
+	double emax = 0, e, w, kap, f, fmax = 0;
 	int i, fixed, bad = 0;
 
 	for (i = 0; i < 4000; i++) {
@@ -283,11 +338,18 @@ test_hb_wall_plug(void)
 		e = (double)fabsl(st.dpdx / (m * P) - 1);
 		if (e > emax)
 			emax = e;
+		w = fixed ? 1 : (double)((c + 2) * s.h / a - 1);
+		kap = (fixed ? 2 * s.n + 1 : fabs(s.n - (s.n + 1) * w)) +
+		    (s.n + 1) * w + (s.n + 1) * (double)((s.tau_y + P * a) /
+		    (P * a));
+		f = e / (8 * DBL_EPSILON * kap);
+		if (!(f <= fmax))
+			fmax = f;
 	}
 	CHECK(bad == 0);
-	CHECK_MSG(emax <= 1e-13, "p' off by %g", emax);
-	printf("hb slit, a plug on a wall: p' within %.2g of its closed form\n",
-	    emax);
+	CHECK_MSG(fmax <= 1, "p' off by %g of the bound (%g)", fmax, emax);
+	printf("hb slit, a plug on a wall: p' within %.2g of its closed form, "
+	    "%.2g of the bound\n", emax, fmax);
 }
 
 /* every type of the sliding-wall HB slit, verified and inverted */
@@ -700,13 +762,29 @@ ann_set(struct annulus *a, double n, double ri, double ro, double K,
 	a->U = U;
 }
 
-/* one annulus of test_independent() against integrate() */
+/*
+ * One annulus of test_independent() against integrate(); emax[0] the
+ * largest relative residual, emax[1] the largest fraction of its bound.
+ * annulus_dpdx() verifies u(ro) = 0 and the flow (flow2.h) to 1e-12 of
+ * s + FLOW2_ROUND r: s1 = |U| + the integral of |gamma| (S here), s2 =
+ * |Q| + pi ((ro^2 - ri^2) |U| + the integral of (ro^2 - r^2) |gamma|),
+ * at most pi (ro^2 - ri^2) (|U| + S), and r the rounding of the stress,
+ * |dI/dp' p'| + |dI/dC C| + tau_y sqrt(2 |dI/dp'| |dI/dC|) (annulus.c's
+ * fn()), measured here by integrating again at p'(1 + 1e-9) and
+ * C (1 + 1e-9).  So eu <= 1e-12 + 64 eps r1/(|U| + S), and eq, against
+ * the bound of s2, <= 1e-12 + 64 eps r2/s2.  That is erflow(1) BUGS's
+ * limits: a drag flow is fixed only to 1e-12 of the drag (s2), and a
+ * sheared layer within a fraction of a pascal of the yield at n near 0.05
+ * (r) to far less than that.  Over CHECK_SEED 0 to 32 the largest
+ * residual was 0.64 of its bound (mode 3; 0.13, 0.47, 0.033 in modes 0
+ * to 2).
+ */
 static void
 independent_one(struct annulus *a, double Q, int *ntype, double *emax)
 {
 	struct annulus_state st;
 	long double uro, Qi, S, u2, Q2, S2, u3, Q3;
-	double eu, eq, tol, kap, u, tau, g;
+	double eu, eq, tol, kap, u, tau, g, dp, dc, s2;
 	int r;
 
 	r = annulus_dpdx(a, Q, &st);
@@ -719,22 +797,34 @@ independent_one(struct annulus *a, double Q, int *ntype, double *emax)
 	 * moves the integrals */
 	integrate(a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
 	integrate(a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
-	kap = (double)((fabsl(u2 - uro) + fabsl(u3 - uro)) * 1e9L /
-	    (fabs(a->U) + S));
-	tol = 1e-12 + 8 * DBL_EPSILON * kap;
+	/* |dI/dp' p'|, |dI/dC C| and the bound on tau_y's term (0 where
+	 * p' C = 0: not measured) */
+	dp = (double)(fabsl(u2 - uro) * 1e9L);
+	dc = (double)(fabsl(u3 - uro) * 1e9L);
+	kap = dp + dc + (st.dpdx * st.C != 0 ? a->tau_y * sqrt(2 * dp *
+	    dc / fabs(st.dpdx * st.C)) : 0);
+	tol = 1e-12 + 64 * DBL_EPSILON * kap / (fabs(a->U) + (double)S);
 	eu = (double)(fabsl(uro) / (fabs(a->U) + S));
-	CHECK_MSG(eu <= tol, "u(ro) %g, type %d, n %g", eu, st.type,
-	    a->n);
-	kap = (double)((fabsl(Q2 - Qi) + fabsl(Q3 - Qi)) * 1e9L /
-	    fabs(Q));
-	eq = (double)(fabsl(Qi - Q) / (fabs(Q) + PI * (a->ro - a->ri) *
-	    (a->ro + a->ri) * fabs(a->U)));
-	CHECK_MSG(eq <= 1e-12 + 8 * DBL_EPSILON * kap, "Q %g, type "
-	    "%d", eq, st.type);
-	if (eu > *emax)
-		*emax = eu;
-	if (eq > *emax)
-		*emax = eq;
+	CHECK_MSG(eu <= tol, "u(ro) %g, %g of the bound, type %d, n %g", eu,
+	    eu / tol, st.type, a->n);
+	if (eu / tol > emax[1])
+		emax[1] = eu / tol;
+	dp = (double)(fabsl(Q2 - Qi) * 1e9L);
+	dc = (double)(fabsl(Q3 - Qi) * 1e9L);
+	kap = dp + dc + (st.dpdx * st.C != 0 ? a->tau_y * sqrt(2 * dp *
+	    dc / fabs(st.dpdx * st.C)) : 0);
+	s2 = fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) * (fabs(a->U) +
+	    (double)S);
+	tol = 1e-12 + 64 * DBL_EPSILON * kap / s2;
+	eq = (double)(fabsl(Qi - Q) / s2);
+	CHECK_MSG(eq <= tol, "Q %g, %g of the bound, type %d, n %g", eq,
+	    eq / tol, st.type, a->n);
+	if (eq / tol > emax[1])
+		emax[1] = eq / tol;
+	if (eu > emax[0])
+		emax[0] = eu;
+	if (eq > emax[0])
+		emax[0] = eq;
 	/* the profile of the library against the walls and the law */
 	annulus_profile_at(a, &st, a->ri, &u, &tau, &g);
 	CHECK_NEAR(u, a->U, 1e-12);
@@ -774,7 +864,7 @@ test_independent(int mode)
 		    0.089136777417332308 },
 	};
 	static struct annulus a;
-	double Q, emax = 0;
+	double Q, emax[2] = { 0, 0 };
 	int i, ntype[5] = { 0 };
 
 	for (i = 0; i < (mode == 2 ? 1000 : mode == 3 ? 300 : 400); i++) {
@@ -803,21 +893,21 @@ test_independent(int mode)
 			else
 				a.ri = a.ro * 1e-4 * (0.01 + check_urand());
 		}
-		independent_one(&a, Q, ntype, &emax);
+		independent_one(&a, Q, ntype, emax);
 	}
 	for (i = mode == 2 ? 1 : mode == 3 ? 2 : 0; i < 3; i += 3) {
 		ann_set(&a, pmw[i][6], pmw[i][4], pmw[i][5], pmw[i][3],
 		    pmw[i][2], pmw[i][1]);
-		independent_one(&a, pmw[i][0], ntype, &emax);
+		independent_one(&a, pmw[i][0], ntype, emax);
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && (mode == 3 ||
 	    ntype[4]));
 	printf("annulus, %s, independent integration: largest relative "
-	    "residual %.2g (types %d %d %d %d)\n", mode == 0 ? "Herschel-"
-	    "Bulkley and Bingham" : mode == 1 ? "Herschel-Bulkley at the "
-	    "extremes" : mode == 2 ? "Bingham at the extremes" : "n 0.05 to "
-	    "0.1", emax, ntype[1], ntype[2], ntype[3],
-	    ntype[4]);
+	    "residual %.2g, %.2g of its bound (types %d %d %d %d)\n",
+	    mode == 0 ? "Herschel-Bulkley and Bingham" : mode == 1 ?
+	    "Herschel-Bulkley at the extremes" : mode == 2 ? "Bingham at the "
+	    "extremes" : "n 0.05 to 0.1", emax[0], emax[1], ntype[1],
+	    ntype[2], ntype[3], ntype[4]);
 }
 
 /* ---- the slit near the yield, against an independent integration -- */
