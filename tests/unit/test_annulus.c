@@ -848,8 +848,23 @@ independent_one(struct annulus *a, double Q, int *ntype, double *emax)
 static void
 test_independent(int mode)
 {
-	/* the least common type, a plug on the sliding wall, at least once
-	 * in each set however the draws fall: HB, Bingham, nearly plastic */
+	/* the least common types, a plug on the sliding wall (pmw) and one
+	 * on the fixed wall (pfw; the draws of modes 1 and 3 missed it for
+	 * 7 of CHECK_SEED 1 to 32), at least once in each set however the
+	 * draws fall: HB, Bingham, nearly plastic */
+	static const double pfw[3][7] = {	/* Q, U, tau_y, K, ri, ro, n */
+		{ 6.6772678976629502e-06, 0.10073311406403392,
+		    3377.5706245589722, 0.46360065282464902,
+		    0.0095187801140674769, 0.015920123876544214,
+		    1.9516147155656562 },
+		{ 4.489733442933628e-06, 0.12845063530985001,
+		    4538.2206422535937, 0.58484703683725958,
+		    0.017713894740624334, 0.019469329852994911, 1 },
+		{ 1.6298963598789961e-07, 0.0095439786775198283,
+		    732.31871310469205, 0.50845380427957276,
+		    0.041372736176457231, 0.043747603747797702,
+		    0.086827712855069836 },
+	};
 	static const double pmw[3][7] = {	/* Q, U, tau_y, K, ri, ro, n */
 		{ 3.5518669224966839e-05, 0.11502482269658933,
 		    3691.0002649254166, 0.77897150593296227,
@@ -899,6 +914,9 @@ test_independent(int mode)
 		ann_set(&a, pmw[i][6], pmw[i][4], pmw[i][5], pmw[i][3],
 		    pmw[i][2], pmw[i][1]);
 		independent_one(&a, pmw[i][0], ntype, emax);
+		ann_set(&a, pfw[i][6], pfw[i][4], pfw[i][5], pfw[i][3],
+		    pfw[i][2], pfw[i][1]);
+		independent_one(&a, pfw[i][0], ntype, emax);
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && (mode == 3 ||
 	    ntype[4]));
