@@ -294,11 +294,10 @@ schubfach(void)
 			bn_shl(&v, e);
 			len = bn_len(&v);
 			f = len - 1;
-			if (len <= 128)
-				bn_shl(&v, 128 - len);
-			else {
-				w = v;
-				bn_shr(&v, len - 128);
+			w = v;
+			bn_fit(&v, 128);
+			if (len > 128) {
+				/* truncated: up unless exact */
 				p = v;
 				bn_shl(&p, len - 128);
 				if (bn_cmp(&p, &w) != 0)
@@ -324,8 +323,7 @@ schubfach(void)
 		emit(&v, e == G_MAXE);
 	}
 	printf("};\n\n");
-	/* k = floor(log10 2^q) and floor(log10 (3/4) 2^q): 10^k <= x <
-	 * 10^(k+1), compared as integers (10^|k| against 2^|q| or 3 2^|q|) */
+	/* k = floor(log10 2^q) and floor(log10 (3/4) 2^q), by log10_ok() */
 	for (q = -1074; q <= 971; q++) {
 		int i;
 

@@ -763,6 +763,22 @@ ann_set(struct annulus *a, double n, double ri, double ro, double K,
 }
 
 /*
+ * The rounding scale r of an integral I at the state st (annulus.c's
+ * fn()): |dI/dp' p'| + |dI/dC C| from I at p'(1 + 1e-9) and C(1 + 1e-9),
+ * and the bound on tau_y's term (0 where p' C = 0: not measured).
+ */
+static double
+round_scale(const struct annulus *a, const struct annulus_state *st,
+    long double I, long double Ip, long double IC)
+{
+	double dp = (double)(fabsl(Ip - I) * 1e9L),
+	    dc = (double)(fabsl(IC - I) * 1e9L);
+
+	return dp + dc + (st->dpdx * st->C != 0 ? a->tau_y * sqrt(2 * dp *
+	    dc / fabs(st->dpdx * st->C)) : 0);
+}
+
+/*
  * One annulus of test_independent() against integrate(); emax[0] the
  * largest relative residual, emax[1] the largest fraction of its bound.
  * annulus_dpdx() verifies u(ro) = 0 and the flow (flow2.h) to 1e-12 of
@@ -784,7 +800,7 @@ independent_one(struct annulus *a, double Q, int *ntype, double *emax)
 {
 	struct annulus_state st;
 	long double uro, Qi, S, u2, Q2, S2, u3, Q3;
-	double eu, eq, tol, kap, u, tau, g, dp, dc, s2;
+	double eu, eq, tol, kap, u, tau, g, s2;
 	int r;
 
 	r = annulus_dpdx(a, Q, &st);
@@ -797,22 +813,14 @@ independent_one(struct annulus *a, double Q, int *ntype, double *emax)
 	 * moves the integrals */
 	integrate(a, st.dpdx * (1 + 1e-9L), st.C, &u2, &Q2, &S2);
 	integrate(a, st.dpdx, st.C * (1 + 1e-9L), &u3, &Q3, &S2);
-	/* |dI/dp' p'|, |dI/dC C| and the bound on tau_y's term (0 where
-	 * p' C = 0: not measured) */
-	dp = (double)(fabsl(u2 - uro) * 1e9L);
-	dc = (double)(fabsl(u3 - uro) * 1e9L);
-	kap = dp + dc + (st.dpdx * st.C != 0 ? a->tau_y * sqrt(2 * dp *
-	    dc / fabs(st.dpdx * st.C)) : 0);
+	kap = round_scale(a, &st, uro, u2, u3);
 	tol = 1e-12 + 64 * DBL_EPSILON * kap / (fabs(a->U) + (double)S);
 	eu = (double)(fabsl(uro) / (fabs(a->U) + S));
 	CHECK_MSG(eu <= tol, "u(ro) %g, %g of the bound, type %d, n %g", eu,
 	    eu / tol, st.type, a->n);
 	if (eu / tol > emax[1])
 		emax[1] = eu / tol;
-	dp = (double)(fabsl(Q2 - Qi) * 1e9L);
-	dc = (double)(fabsl(Q3 - Qi) * 1e9L);
-	kap = dp + dc + (st.dpdx * st.C != 0 ? a->tau_y * sqrt(2 * dp *
-	    dc / fabs(st.dpdx * st.C)) : 0);
+	kap = round_scale(a, &st, Qi, Q2, Q3);
 	s2 = fabs(Q) + PI * (a->ro - a->ri) * (a->ro + a->ri) * (fabs(a->U) +
 	    (double)S);
 	tol = 1e-12 + 64 * DBL_EPSILON * kap / s2;
