@@ -40,6 +40,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "annulus.h"
 #include "flow2.h"
@@ -54,6 +55,9 @@
 /* points of the scans of the inverses */
 #define SCAN_MAX	64
 #define MAXDEPTH	48
+/* the most panels one range's adaptive halving (gl_r(), c > 4.5) may
+ * visit: the tests and 62k random records need at most 157 */
+#define PANELS_MAX	1024
 /* a rho beyond what any rule needs */
 #define RHO_FAR		1e6
 
@@ -232,7 +236,8 @@ static void	gl_r_rule(const struct geo *, double, double, int,
 		    struct acc *);
 static void	acc_add(struct acc *, const struct acc *, double);
 static void	gl_r(const struct geo *, double, double, struct acc *, int,
-		    double, double);
+		    double, double, int *);
+static void	gl_range(const struct geo *, double, double, struct acc *);
 static int	near_r(const struct geo *, double, double, double *,
 		    double *);
 static int	pick_from(double, const double *, int);
@@ -591,24 +596,30 @@ acc_add(struct acc *A, const struct acc *B, double sgn)
  * checked against the same rule on the two halves, whose sum is taken
  * when the two agree within tI and tJ (< 0: 1e-14 of this panel's
  * magnitudes) or the rounding, and each half is taken on its own, with
- * half of them, otherwise.
+ * half of them, otherwise.  *left counts down the panels a range may
+ * visit: when none are left, the integral is NaN (fn() refuses the
+ * point) rather than a long wait or a silent error.
  */
 static void
 gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
-    double tI, double tJ)
+    double tI, double tJ, int *left)
 {
 	double rr, r0, m, nI, nJ;
 	struct acc W, H;
 	int k;
 
+	if (--*left < 0) {
+		A->I0 = NAN;
+		return;
+	}
 	near_r(g, a, b, &rr, &r0);
 	k = rule_max(pick_from(rr, g->ru->zero, ANN_NRULES), pick_from(r0,
 	    g->ru->pole, ANN_NRULES));
 	m = 0.5 * (a + b);
 	/* (a NaN rho is not split: it would split every panel) */
 	if (k < 0 && depth < MAXDEPTH && !isnan(rr) && !isnan(r0)) {
-		gl_r(g, a, m, A, depth + 1, tI, tJ);
-		gl_r(g, m, b, A, depth + 1, tI, tJ);
+		gl_r(g, a, m, A, depth + 1, tI, tJ, left);
+		gl_r(g, m, b, A, depth + 1, tI, tJ, left);
 		return;
 	}
 	if (k < 0)
@@ -634,18 +645,31 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	}
 	/* never below the rounding of the sums, nor of the shear rate
 	 * itself, c eps (|p'r/2| + |C/r|)/(|tau| - tau_y) of it, which near
-	 * an edge is far above eps */
+	 * an edge is far above eps, nor of the weight ro^2 - r^2, eps ro^2
+	 * (all of J's in a thin annulus), nor of a shear rate that
+	 * underflows (a nearly plastic fluid's (t/K)^c, c up to 20) */
 	nI = 16 * DBL_EPSILON * (H.sI0 + fabs(H.dI0[0] * g->p) +
 	    fabs(H.dI0[1] * g->C));
 	nJ = 16 * DBL_EPSILON * (H.sJ + fabs(H.dJ[0] * g->p) +
-	    fabs(H.dJ[1] * g->C));
+	    fabs(H.dJ[1] * g->C)) + g->ro2 * nI;
+	nI += 64 * DBL_MIN * DBL_EPSILON * (1 + (b - a));
+	nJ += 64 * DBL_MIN * DBL_EPSILON * (1 + (b - a) * g->ro2);
 	if ((fabs(W.I0 - H.I0) <= fmax(tI, nI) && fabs(W.J - H.J) <=
 	    fmax(tJ, nJ)) || depth >= MAXDEPTH) {
 		acc_add(A, &H, 1);
 		return;
 	}
-	gl_r(g, a, m, A, depth + 1, 0.5 * tI, 0.5 * tJ);
-	gl_r(g, m, b, A, depth + 1, 0.5 * tI, 0.5 * tJ);
+	gl_r(g, a, m, A, depth + 1, 0.5 * tI, 0.5 * tJ, left);
+	gl_r(g, m, b, A, depth + 1, 0.5 * tI, 0.5 * tJ, left);
+}
+
+/* gl_r() over a range [a, b], with its budget of panels */
+static void
+gl_range(const struct geo *g, double a, double b, struct acc *A)
+{
+	int left = PANELS_MAX;
+
+	gl_r(g, a, b, A, 0, -1, -1, &left);
 }
 
 /*
@@ -714,7 +738,7 @@ layer(const struct geo *g, int outer, double ra, double rb, double e,
 		acc_add(A, &B, -1);
 		return;
 	}
-	gl_r(g, ra, rb, A, 0, -1, -1);
+	gl_range(g, ra, rb, A);
 }
 
 /* all the layers within [ra, rb] */
@@ -730,7 +754,7 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
 		if (g->c == 1)
 			bingham_piece(g, ra, rb, NAN, -1, A);
 		else
-			gl_r(g, ra, rb, A, 0, -1, -1);
+			gl_range(g, ra, rb, A);
 		return;
 	}
 	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
@@ -1400,20 +1424,39 @@ q_of(double x, void *v)
  * fits_root(), and the least is returned.  SLIT_OK with one root,
  * SLIT_ENOTUNIQUE with several or with a range of x over which f is zero
  * to TOL_MATCH, SLIT_ELOW when the flow is above every f (the pressure
- * too weak for it), SLIT_EHIGH below.
+ * too weak for it), SLIT_EHIGH below.  The grid's ends where the flow
+ * cannot be computed (a nearly plastic fluid's shear rates overflow at a
+ * small consistency: (stress/K)^(1/n), 1/n up to 20) are left out; a
+ * flow beyond them could fit, so with no root the answer is then
+ * SLIT_ENOCONV, not SLIT_ELOW or SLIT_EHIGH.
  */
 static int
 scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 {
 	double f[SCAN_MAX], r, fr, xr, fmax = -INFINITY;
-	int i, k, nroot = 0, flat = 0, ok, prev = 0, sg;
+	int i, k, nroot = 0, flat = 0, ok, prev = 0, sg, lo, hi, trim;
 
 	*root = NAN;
 	for (i = 0; i < nx; i++) {
 		pc->th = NAN;
+		pc->bad = 0;
 		f[i] = q_of(x[i], pc);
 		if (pc->bad)
+			f[i] = NAN;
+	}
+	pc->bad = 0;
+	for (lo = 0; lo < nx && isnan(f[lo]); lo++)
+		;
+	for (hi = nx; hi > lo && isnan(f[hi - 1]); hi--)
+		;
+	for (i = lo; i < hi; i++)
+		if (isnan(f[i]))
 			return SLIT_ENOCONV;
+	trim = lo > 0 || hi < nx;
+	x += lo;
+	nx = hi - lo;
+	memmove(f, f + lo, nx * sizeof f[0]);
+	for (i = 0; i < nx; i++) {
 		if (f[i] > fmax)
 			fmax = f[i];
 		if (fabs(f[i]) <= sc) {
@@ -1460,7 +1503,7 @@ scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 		}
 	}
 	if (nroot == 0)
-		return fmax < 0 ? SLIT_ELOW : SLIT_EHIGH;
+		return trim ? SLIT_ENOCONV : fmax < 0 ? SLIT_ELOW : SLIT_EHIGH;
 	return nroot > 1 || flat ? SLIT_ENOTUNIQUE : SLIT_OK;
 }
 
@@ -1597,12 +1640,18 @@ annulus_solve_tau_y(struct annulus *a, double Q, double dpdx, double *tau_y,
 	return e;
 }
 
-/* K (eta) from Q and p': scan_roots() in ln K, factors of 4 */
+/*
+ * K (eta) from Q and p': scan_roots() in ln K, factors of 4 or, for n >
+ * 1, of 4^n (between fixed walls the flow goes as K^(-1/n), so each step
+ * is a factor of 4 in it; a power of 4 would reach only 4^(30/n) in the
+ * flow from k0, which a tiny flow through a nearly full plug's thin
+ * layers lies beyond).
+ */
 int
 annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
     struct annulus_state *st)
 {
-	double x[SCAN_MAX], g, k0, Qd, r;
+	double x[SCAN_MAX], g, k0, Qd, r, step, xi;
 	int i, nx = 0, e;
 
 	*K = NAN;
@@ -1614,8 +1663,13 @@ annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
 	    1, a->n);
 	if (!(k0 > 0 && isfinite(k0)))
 		k0 = 1;
-	for (i = -30; i <= 30; i++)
-		x[nx++] = log(k0) + i * 1.3862943611198906;
+	step = 1.3862943611198906 * (a->n > 1 ? a->n : 1);
+	for (i = -30; i <= 30; i++) {
+		/* within the range of a double */
+		xi = log(k0) + i * step;
+		if (fabs(xi) < 700)
+			x[nx++] = xi;
+	}
 	e = scan_solve(a, Q, dpdx, 1, x, nx, &r);
 	if (e != SLIT_OK && e != SLIT_ENOTUNIQUE)
 		return e;
