@@ -55,8 +55,8 @@
 /* points of the scans of the inverses */
 #define SCAN_MAX	64
 #define MAXDEPTH	48
-/* the most panels one range's adaptive halving (gl_r(), c > 4.5) may
- * visit: the tests and 62k random records need at most 157 */
+/* the most panels one adaptive halving (gl_r(), c > 4.5) may visit: the
+ * tests and 62k random records need at most 157 */
 #define PANELS_MAX	1024
 /* a rho beyond what any rule needs */
 #define RHO_FAR		1e6
@@ -193,6 +193,7 @@ struct acc {
 	double I0, J;		/* of gamma and (ro^2 - r^2) gamma */
 	double sI0, sJ;		/* sums of the magnitudes of the pieces */
 	double dI0[2], dJ[2];	/* d/dp', d/dC */
+	int left;		/* gl_r()'s panels left */
 };
 
 /* one canonical evaluation: p >= 0 (p = 0: C >= 0) */
@@ -236,8 +237,7 @@ static void	gl_r_rule(const struct geo *, double, double, int,
 		    struct acc *);
 static void	acc_add(struct acc *, const struct acc *, double);
 static void	gl_r(const struct geo *, double, double, struct acc *, int,
-		    double, double, int *);
-static void	gl_range(const struct geo *, double, double, struct acc *);
+		    double, double);
 static int	near_r(const struct geo *, double, double, double *,
 		    double *);
 static int	pick_from(double, const double *, int);
@@ -596,36 +596,39 @@ acc_add(struct acc *A, const struct acc *B, double sgn)
  * checked against the same rule on the two halves, whose sum is taken
  * when the two agree within tI and tJ (< 0: 1e-14 of this panel's
  * magnitudes) or the rounding, and each half is taken on its own, with
- * half of them, otherwise.  *left counts down the panels a range may
- * visit: when none are left, the integral is NaN (fn() refuses the
- * point) rather than a long wait or a silent error.
+ * half of them, otherwise.  A->left, PANELS_MAX where the halving
+ * starts (tI < 0), counts down the panels it may visit: when none are
+ * left, the integral is NaN (fn() refuses the point) rather than a long
+ * wait or a silent error.
  */
 static void
 gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
-    double tI, double tJ, int *left)
+    double tI, double tJ)
 {
 	double rr, r0, m, nI, nJ;
 	struct acc W, H;
 	int k;
 
-	if (--*left < 0) {
-		A->I0 = NAN;
-		return;
-	}
 	near_r(g, a, b, &rr, &r0);
 	k = rule_max(pick_from(rr, g->ru->zero, ANN_NRULES), pick_from(r0,
 	    g->ru->pole, ANN_NRULES));
 	m = 0.5 * (a + b);
 	/* (a NaN rho is not split: it would split every panel) */
 	if (k < 0 && depth < MAXDEPTH && !isnan(rr) && !isnan(r0)) {
-		gl_r(g, a, m, A, depth + 1, tI, tJ, left);
-		gl_r(g, m, b, A, depth + 1, tI, tJ, left);
+		gl_r(g, a, m, A, depth + 1, tI, tJ);
+		gl_r(g, m, b, A, depth + 1, tI, tJ);
 		return;
 	}
 	if (k < 0)
 		k = ANN_NRULES - 1;
 	if (!(g->c > 4.5)) {
 		gl_r_rule(g, a, b, k, A);
+		return;
+	}
+	if (tI < 0)
+		A->left = PANELS_MAX;
+	if (--A->left < 0) {
+		A->I0 = NAN;
 		return;
 	}
 	acc_zero(&W);
@@ -659,17 +662,8 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 		acc_add(A, &H, 1);
 		return;
 	}
-	gl_r(g, a, m, A, depth + 1, 0.5 * tI, 0.5 * tJ, left);
-	gl_r(g, m, b, A, depth + 1, 0.5 * tI, 0.5 * tJ, left);
-}
-
-/* gl_r() over a range [a, b], with its budget of panels */
-static void
-gl_range(const struct geo *g, double a, double b, struct acc *A)
-{
-	int left = PANELS_MAX;
-
-	gl_r(g, a, b, A, 0, -1, -1, &left);
+	gl_r(g, a, m, A, depth + 1, 0.5 * tI, 0.5 * tJ);
+	gl_r(g, m, b, A, depth + 1, 0.5 * tI, 0.5 * tJ);
 }
 
 /*
@@ -738,7 +732,7 @@ layer(const struct geo *g, int outer, double ra, double rb, double e,
 		acc_add(A, &B, -1);
 		return;
 	}
-	gl_range(g, ra, rb, A);
+	gl_r(g, ra, rb, A, 0, -1, -1);
 }
 
 /* all the layers within [ra, rb] */
@@ -754,7 +748,7 @@ flow_over(const struct geo *g, double ra, double rb, struct acc *A)
 		if (g->c == 1)
 			bingham_piece(g, ra, rb, NAN, -1, A);
 		else
-			gl_range(g, ra, rb, A);
+			gl_r(g, ra, rb, A, 0, -1, -1);
 		return;
 	}
 	em = g->C == 0 ? 0 : 2 * fabs(g->C) / (g->D + g->ty);
