@@ -35,6 +35,11 @@
 
 #define TOL_OK		1e-12
 #define TOL_MATCH	1e-12
+/* the match of a flow that no yield stress changes (no plug forms at
+ * any): the forward solve of such a flow at a yield stress of thousands
+ * of pascals, a fraction of a pascal below the stress, is fixed only to
+ * about 1e-10 of it */
+#define TOL_NOPLUG	1e-8
 
 /* Gauss-Legendre, 12 points on [0, 1]: half the nodes and their weights
  * (the rule is symmetric about 1/2) */
@@ -620,7 +625,7 @@ q_of(double x, void *v)
  * Q0 to the flow with the plug on a wall, reached at tau_y* = p'(h - a)/2
  * with the wall layer a = ((c + 1)|U|/k)^(1/(c+1)), k = (p'/K)^c, and
  * constant beyond; with |U| >= k h^(c+1)/(c+1) there is no plug for any
- * tau_y and Q = Q0 (cf. slit_solve_tau_y()).
+ * tau_y and Q = Q0 (cf. slit_solve_tau_y()), matched to TOL_NOPLUG.
  */
 int
 hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
@@ -643,17 +648,20 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	if (pc.bad)
 		return SLIT_ENOCONV;
 	sc = TOL_MATCH * (fabs(S) + fabs(Q0 - S) + fabs(q));
-	if (q > Q0 + sc)
-		return SLIT_ELOW;
 	k = pow(p / s->K, c);
 	Uc = p == 0 ? 0 : k * pow(s->h, c + 1) / (c + 1);
 	if (p == 0 || fabs(U) >= Uc) {
+		sc *= TOL_NOPLUG / TOL_MATCH;
+		if (q > Q0 + sc)
+			return SLIT_ELOW;
 		if (q < Q0 - sc)
 			return slit_too_high(d0, dpdx);
 		*tau_y = 0;
 		hb_solve_Q(&w, dpdx, &Q0, st);
 		return SLIT_ENOTUNIQUE;
 	}
+	if (q > Q0 + sc)
+		return SLIT_ELOW;
 	/* the plug on a wall (wall_plug()): on the sliding wall for U > 0,
 	 * the fixed one for U < 0, the layer a spanning |U| */
 	a = pow((c + 1) * fabs(U) / k, 1 / (c + 1));
