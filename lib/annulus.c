@@ -1431,18 +1431,21 @@ scan_roots(struct pctx *pc, const double *x, int nx, double sc, double *root)
 	int i, k, nroot = 0, flat = 0, ok, prev = 0, sg, lo, hi, trim;
 
 	*root = NAN;
+	/* [lo, hi): from the first point computed to the last */
+	lo = hi = 0;
 	for (i = 0; i < nx; i++) {
 		pc->th = NAN;
 		pc->bad = 0;
 		f[i] = q_of(x[i], pc);
 		if (pc->bad)
 			f[i] = NAN;
+		else {
+			if (hi == 0)
+				lo = i;
+			hi = i + 1;
+		}
 	}
 	pc->bad = 0;
-	for (lo = 0; lo < nx && isnan(f[lo]); lo++)
-		;
-	for (hi = nx; hi > lo && isnan(f[hi - 1]); hi--)
-		;
 	for (i = lo; i < hi; i++)
 		if (isnan(f[i]))
 			return SLIT_ENOCONV;
