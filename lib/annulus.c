@@ -1638,16 +1638,20 @@ annulus_solve_tau_y(struct annulus *a, double Q, double dpdx, double *tau_y,
 }
 
 /*
- * K (eta) from Q and p': scan_roots() in ln K, factors of 4 or, for n >
- * 1, of 4^n (between fixed walls the flow goes as K^(-1/n), so each step
- * is a factor of 4 in it; a power of 4 would reach only 4^(30/n) in the
- * flow from k0, which a tiny flow through a nearly full plug's thin
- * layers lies beyond).
+ * K (eta) from Q and p'.  Between fixed walls C does not depend on K
+ * (their condition, the integral of the shear rate across the gap, only
+ * scales with it), so the flow goes exactly as K^(-1/n): K is k0
+ * (Q(k0)/Q)^n from one forward solve, as in hb_solve_K().  Otherwise, or
+ * should that fail, scan_roots() in ln K, factors of 4, or of 4^n for n
+ * > 1, where the flow moves as K^(-1/n) in the sheared layers: factors
+ * of 4 reach only 4^(30/n) in it from k0, which a tiny flow through a
+ * nearly full plug's thin layers can lie beyond.
  */
 int
 annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
     struct annulus_state *st)
 {
+	struct annulus w;
 	double x[SCAN_MAX], g, k0, Qd, r, step, xi;
 	int i, nx = 0, e;
 
@@ -1660,6 +1664,15 @@ annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
 	    1, a->n);
 	if (!(k0 > 0 && isfinite(k0)))
 		k0 = 1;
+	w = *a;
+	w.K = k0;
+	if (a->U == 0 && Q != 0 && !bad_ann(&w) && annulus_solve_Q(&w, dpdx,
+	    &Qd, st) == SLIT_OK && Qd / Q > 0 && isfinite(Qd / Q)) {
+		*K = a->K = k0 * pow(Qd / Q, a->n);
+		if (annulus_solve_Q(a, dpdx, &Qd, st) == SLIT_OK &&
+		    fabs(Qd - Q) <= 1e-10 * fabs(Q))
+			return SLIT_OK;
+	}
 	step = 1.3862943611198906 * (a->n > 1 ? a->n : 1);
 	for (i = -30; i <= 30; i++) {
 		/* within the range of a double */
