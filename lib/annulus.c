@@ -649,8 +649,9 @@ gl_r(const struct geo *g, double a, double b, struct acc *A, int depth,
 	/* never below the rounding of the sums, nor of the shear rate
 	 * itself, c eps (|p'r/2| + |C/r|)/(|tau| - tau_y) of it, which near
 	 * an edge is far above eps, nor of the weight ro^2 - r^2, eps ro^2
-	 * (all of J's in a thin annulus), nor of a shear rate that
-	 * underflows (a nearly plastic fluid's (t/K)^c, c up to 20) */
+	 * (all of J's in a thin annulus: bounded by ro^2 times I's floor),
+	 * nor of a shear rate that underflows (a nearly plastic fluid's
+	 * (t/K)^c, c up to 20) */
 	nI = 16 * DBL_EPSILON * (H.sI0 + fabs(H.dI0[0] * g->p) +
 	    fabs(H.dI0[1] * g->C));
 	nJ = 16 * DBL_EPSILON * (H.sJ + fabs(H.dJ[0] * g->p) +
@@ -1397,7 +1398,8 @@ q_of(double x, void *v)
 		pc->a.K = exp(x);
 	else
 		pc->a.tau_y = x;
-	if (at_p(&pc->a, pc->dpdx, pc->th, &st, &Q, &th) != 0) {
+	if (!(pc->a.K > 0 && isfinite(pc->a.K)) || at_p(&pc->a, pc->dpdx,
+	    pc->th, &st, &Q, &th) != 0) {
 		pc->bad = 1;
 		return NAN;
 	}
@@ -1652,7 +1654,7 @@ annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
     struct annulus_state *st)
 {
 	struct annulus w;
-	double x[SCAN_MAX], g, k0, Qd, r, step, xi;
+	double x[SCAN_MAX], g, k0, Qd, r, step;
 	int i, nx = 0, e;
 
 	*K = NAN;
@@ -1674,12 +1676,8 @@ annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
 			return SLIT_OK;
 	}
 	step = 1.3862943611198906 * (a->n > 1 ? a->n : 1);
-	for (i = -30; i <= 30; i++) {
-		/* within the range of a double */
-		xi = log(k0) + i * step;
-		if (fabs(xi) < 700)
-			x[nx++] = xi;
-	}
+	for (i = -30; i <= 30; i++)
+		x[nx++] = log(k0) + i * step;
 	e = scan_solve(a, Q, dpdx, 1, x, nx, &r);
 	if (e != SLIT_OK && e != SLIT_ENOTUNIQUE)
 		return e;
