@@ -1670,10 +1670,12 @@ annulus_solve_K(struct annulus *a, double Q, double dpdx, double *K,
 	w.K = k0;
 	if (a->U == 0 && Q != 0 && !bad_ann(&w) && annulus_solve_Q(&w, dpdx,
 	    &Qd, st) == SLIT_OK && Qd / Q > 0 && isfinite(Qd / Q)) {
-		*K = a->K = k0 * pow(Qd / Q, a->n);
-		if (annulus_solve_Q(a, dpdx, &Qd, st) == SLIT_OK &&
-		    fabs(Qd - Q) <= 1e-10 * fabs(Q))
+		w.K = k0 * pow(Qd / Q, a->n);
+		if (annulus_solve_Q(&w, dpdx, &Qd, st) == SLIT_OK &&
+		    fabs(Qd - Q) <= 1e-10 * fabs(Q)) {
+			*K = a->K = w.K;
 			return SLIT_OK;
+		}
 	}
 	step = 1.3862943611198906 * (a->n > 1 ? a->n : 1);
 	for (i = -30; i <= 30; i++)
