@@ -54,8 +54,9 @@ $(B)/lib/num.o: $(B)/gen/pow5_tables.h
 # models are the same to the bit, made 1.5 times faster on x86-64.
 $(B)/lib/chebsums.o: VECOPT = -O3
 
-# Ryu's 128-bit power-of-5 tables, computed exactly at build time.
-$(B)/gen/pow5_tables.h: lib/gen_pow5.c
+# num.c's 128-bit tables (powers of 5 for parsing, of 10 for printing),
+# computed exactly at build time, with a check of floorlog.h.
+$(B)/gen/pow5_tables.h: lib/gen_pow5.c lib/floorlog.h
 	@mkdir -p $(@D)
 	$(CC) -std=c11 -O1 -o $(B)/gen/gen_pow5 lib/gen_pow5.c
 	$(B)/gen/gen_pow5 > $@.tmp && mv $@.tmp $@

@@ -15,14 +15,16 @@
  *   pow10_g[e+292]     ceil(10^e / 2^(floor(log2 10^e) - 127)) for -292
  *                      <= e <= 324: Schubfach, printing.
  *
- * len(v) is the bit length of v.  The program also checks the floor
- * logarithms num.c approximates by multiplying and shifting, over every
- * exponent a double has, since num.c relies on them.
+ * len(v) is the bit length of v.  The program also checks floorlog.h's
+ * floor logarithms, which num.c computes by multiplying and shifting,
+ * over every exponent a double has, since num.c relies on them.
  */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "floorlog.h"
 
 #define NLIMB	80		/* 2560 bits; the largest value is ~1720 bits */
 
@@ -47,7 +49,6 @@ static void	 bn_pow2_div(struct bn *, int, const struct bn *);
 static void	 bn_pow5(struct bn *, int);
 static void	 bn_fit(struct bn *, int);
 static void	 emit(const struct bn *, int);
-static int	 floor_shift(int, int);
 static int	 schubfach(void);
 static void	 bn_m2a10b(struct bn *, uint32_t, int, int);
 static int	 log10_ok(int, int, int);
@@ -263,13 +264,6 @@ main(void)
 	return 0;
 }
 
-/* floor(x / 2^n) for x of any sign, as num.c computes it */
-static int
-floor_shift(int x, int n)
-{
-	return x < 0 ? ~(~x >> n) : x >> n;
-}
-
 /*
  * Schubfach's table, pow10_g[e - G_MINE] = ceil(10^e / 2^r) with r =
  * floor(log2 10^e) - 127, so that 2^127 <= g < 2^128, for e = G_MINE..
@@ -315,7 +309,7 @@ schubfach(void)
 			fprintf(stderr, "gen_pow5: 10^%d not normalized\n", e);
 			return 1;
 		}
-		if (floor_shift(e * 1741647, 19) != f) {
+		if (floor_log2_pow10(e) != f) {
 			fprintf(stderr, "gen_pow5: floor(log2 10^%d) wrong\n",
 			    e);
 			return 1;
@@ -328,7 +322,7 @@ schubfach(void)
 		int i;
 
 		for (i = 0; i < 2; i++) {
-			k = floor_shift(q * 1262611 - (i ? 524031 : 0), 22);
+			k = floor_log10_pow2(q, i);
 			if (!log10_ok(q, k, i)) {
 				fprintf(stderr, "gen_pow5: floor(log10 %s2^%d) "
 				    "wrong\n", i ? "3/4 " : "", q);

@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "floorlog.h"
 #include "num.h"
 #include "pow5_tables.h"
 
@@ -51,7 +52,6 @@ struct digits {
 	int		 neg;
 };
 
-static int32_t	 floor_shift(int32_t, int);
 static uint64_t	 round_odd(const uint64_t *, uint64_t);
 static struct decimal d2d(uint64_t, uint32_t);
 static int	 fields(double, uint64_t *, uint32_t *);
@@ -101,13 +101,6 @@ static const double pow10_dbl[23] = {
 
 /* ---------------------------------------------------------- Schubfach */
 
-/* floor(x / 2^n) for x of either sign (gen_pow5 checks its uses) */
-static inline int32_t
-floor_shift(int32_t x, int n)
-{
-	return x < 0 ? ~(~x >> n) : x >> n;
-}
-
 /* the top 64 bits of the 192-bit cp g, rounded to odd (Schubfach) */
 static inline uint64_t
 round_odd(const uint64_t *g, uint64_t cp)
@@ -148,8 +141,8 @@ d2d(uint64_t mant, uint32_t ex)
 	/* at a power of two (not the least normal) the gap below is half */
 	irregular = mant == 0 && ex > 1;
 	cb = 4 * c;
-	k = floor_shift(q * 1262611 - (irregular ? 524031 : 0), 22);
-	h = q + floor_shift(-k * 1741647, 19) + 1;
+	k = floor_log10_pow2(q, irregular);
+	h = q + floor_log2_pow10(-k) + 1;
 	g = pow10_g[-k - POW10_G_MINE];
 	vb = round_odd(g, cb << h);
 	vbl = round_odd(g, (cb - 2 + (uint64_t)irregular) << h);
