@@ -887,8 +887,9 @@ test_independent(int mode)
 		    0.089136777417332308 },
 	};
 	static struct annulus a;
+	const double *t;
 	double Q, emax[2] = { 0, 0 };
-	int i, ntype[5] = { 0 };
+	int i, j, ntype[5] = { 0 };
 
 	for (i = 0; i < (mode == 2 ? 1000 : mode == 3 ? 300 : 400); i++) {
 		a.ro = 0.005 + 0.05 * check_urand();
@@ -918,13 +919,11 @@ test_independent(int mode)
 		}
 		independent_one(&a, Q, ntype, emax);
 	}
-	for (i = mode == 2 ? 1 : mode == 3 ? 2 : 0; i < 3; i += 3) {
-		ann_set(&a, pmw[i][6], pmw[i][4], pmw[i][5], pmw[i][3],
-		    pmw[i][2], pmw[i][1]);
-		independent_one(&a, pmw[i][0], ntype, emax);
-		ann_set(&a, pfw[i][6], pfw[i][4], pfw[i][5], pfw[i][3],
-		    pfw[i][2], pfw[i][1]);
-		independent_one(&a, pfw[i][0], ntype, emax);
+	i = mode == 2 ? 1 : mode == 3 ? 2 : 0;
+	for (j = 0; j < 2; j++) {
+		t = j ? pfw[i] : pmw[i];
+		ann_set(&a, t[6], t[4], t[5], t[3], t[2], t[1]);
+		independent_one(&a, t[0], ntype, emax);
 	}
 	CHECK(ntype[1] && ntype[2] && ntype[3] && (mode == 3 ||
 	    ntype[4]));
