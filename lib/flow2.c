@@ -23,6 +23,9 @@
  * evaluating its end (its error is of the order of the square of this),
  * if it is small and the flow's rounding floor below this */
 #define RES_LAST	1e-12
+/* the most steps of the bracketed Newton in th: a bisection's halvings
+ * from a bracket of 1e160 to 1e-16 of a root near 1 take 580 */
+#define TH_STEPS	1200
 
 struct nest {
 	flow2_fn fn;
@@ -64,7 +67,7 @@ flow2_solve_th(flow2_fn fn, void *arg, double p, double th0, double thscale,
     double *th, struct flow2_eval *ev)
 {
 	struct flow2_eval e;
-	double lo, hi, x, xn, step, d;
+	double lo, hi, x, xn, step, d, dold;
 	int n, dir;
 
 	if (fn(p, th0, ev, arg) != 0 || isnan(ev->F1))
@@ -105,12 +108,27 @@ flow2_solve_th(flow2_fn fn, void *arg, double p, double th0, double thscale,
 		x = *th;
 		e = *ev;
 	}
-	for (n = 0; n < 400; n++) {
+	/*
+	 * Newton, but a bisection whenever the Newton step leaves the
+	 * bracket or, with F1 above 1e6 roundings (where a step's length is
+	 * no longer noise), would not shrink it as fast as a bisection: twice
+	 * the step would not reach the previous step's length (rtsafe, Press
+	 * et al., Numerical Recipes, 9.4).  F1 can grow as the power 1/n of the
+	 * stress, 17 for a nearly plastic fluid, where Newton from the far
+	 * side of a wide bracket crawls (each step closes about n of the
+	 * distance left: 400 fell short).  Now the Newton steps at least
+	 * halve, and a loop that runs out has failed (it used to return its
+	 * last point as the root).
+	 */
+	dold = hi - lo;
+	for (n = 0; n < TH_STEPS; n++) {
 		d = e.J[0][1];
-		xn = d > 0 ? x - e.F1 / d : 0.5 * (lo + hi);
-		if (!(xn > lo && xn < hi))
+		xn = d > 0 ? x - e.F1 / d : NAN;
+		if (!(xn > lo && xn < hi) || (!(2 * fabs(xn - x) <= dold) &&
+		    fabs(e.F1) > 0x1p20 * DBL_EPSILON * (e.s1 + e.r1)))
 			xn = 0.5 * (lo + hi);
 		step = xn - x;
+		dold = fabs(step);
 		x = xn;
 		if (fn(p, x, &e, arg) != 0 || isnan(e.F1))
 			return FLOW2_FAIL;
@@ -125,6 +143,8 @@ flow2_solve_th(flow2_fn fn, void *arg, double p, double th0, double thscale,
 		    hi - lo <= 2 * DBL_EPSILON * (fabs(lo) + fabs(hi)))
 			break;
 	}
+	if (n == TH_STEPS)
+		return FLOW2_FAIL;
 	*th = x;
 	*ev = e;
 	return FLOW2_OK;

@@ -12,17 +12,17 @@
  * bisection), HB slits with a plug on a wall built from their solution,
  * the order in the gap of the annulus's first-order start, and a
  * review's 40-digit solutions.  Round trips of every inverse; the inputs
- * refused.
+ * refused.  flow2.c's bracketed Newton on a function with a known root.
  */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <string.h>
 
 #include "annulus.h"
 #include "check.h"
+#include "flow2.h"
 #include "hb.h"
 #include "quad.h"
 #include "slit.h"
@@ -1344,6 +1344,45 @@ test_misc(void)
 	CHECK(isnan(hb_eta_equiv(2, 0.5, 0)));
 }
 
+/* F1 = th^17 - 2^17, the shape of a nearly plastic fluid's velocity
+ * condition (n = 1/17) seen from far off, for flow2_solve_th() */
+static int
+f_pow17(double p, double th, struct flow2_eval *ev, void *arg)
+{
+	double t16 = pow(th, 16), r17 = pow(2, 17);
+
+	(void)p;
+	(void)arg;
+	memset(ev, 0, sizeof(*ev));
+	ev->F1 = t16 * th - r17;
+	ev->s1 = fabs(t16 * th) + r17;
+	ev->J[0][1] = 17 * t16;
+	return 0;
+}
+
+/*
+ * flow2_solve_th() from far off a steep root: Newton from the steep side
+ * closes only 1/17 of the distance a step, so from 1e17 it needs 630
+ * steps.  It once ran its 400 and returned the last point, F1 = 1e100
+ * times the root's scale, as the root (so the annulus's --solve Q gave
+ * Q = -2.8e72 m^3/s for a flow of 4.5e-12, and --solve K took that for
+ * a root); the bisections it now takes find th = 2 to the rounding.
+ */
+static void
+test_flow2_crawl(void)
+{
+	struct flow2_eval ev;
+	double th0[] = { -1e17, -7000, 1e17, 1.9, 1e-300 }, th;
+	size_t i;
+
+	for (i = 0; i < sizeof(th0) / sizeof(th0[0]); i++) {
+		CHECK(flow2_solve_th(f_pow17, NULL, 0, th0[i], 1, &th, &ev) ==
+		    FLOW2_OK);
+		CHECK_MSG(fabs(th - 2) <= 4 * DBL_EPSILON, "from %g: th %.17g, "
+		    "F1 %g", th0[i], th, ev.F1);
+	}
+}
+
 /*
  * Flows where the first-order start is no start (a review's cases): a
  * sheared layer just over the yield beside a curvature correction of
@@ -1486,6 +1525,7 @@ main(int argc, char **argv)
 	test_quad();
 	check_seed(0x2545f4914f6cdd1dULL);
 	test_misc();
+	test_flow2_crawl();
 	check_seed(0x2545f4914f6cdd1dULL);
 	test_hb_fixed();
 	check_seed(0x564113b9fa341606ULL);
