@@ -1363,7 +1363,7 @@ f_pow17(double p, double th, struct flow2_eval *ev, void *arg)
 /*
  * flow2_solve_th() from far off a steep root: Newton from the steep side
  * closes only 1/17 of the distance a step, so from 1e17 it needs 630
- * steps.  It once ran its 400 and returned the last point, F1 = 1e100
+ * steps.  It once ran its 400 and returned the last point, F1 = 1e99
  * times the root's scale, as the root (so the annulus's --solve Q gave
  * Q = -2.8e72 m^3/s for a flow of 4.5e-12, and --solve K took that for
  * a root); the bisections it now takes find th = 2 to the rounding.
