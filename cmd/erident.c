@@ -142,7 +142,8 @@ static const struct erk_spec dspec = {
 	"slit\n(gap h, width b, one wall sliding at U) from records of U, Q "
 	"and the\npressure gradient dpdx, M records at a time: one row per "
 	"window with the\nestimates, their standard errors, the rms residual "
-	"(Pa/m) and a status\n(ok, no-flow, one-rate, yield-hidden, no-fit).",
+	"(Pa/m) and a status\n(ok, no-flow, one-rate, yield-hidden, "
+	"viscosity-hidden, no-fit).",
 	"  --window M            records per window (default 20)\n"
 	"  --step S              records from one window to the next "
 	"(default M:\n"

@@ -29,6 +29,8 @@ struct duct_ctx {
 	long neval;
 	unsigned char *out;	/* records left out as outliers, or NULL */
 	double th1;		/* tau_y of the exact fit, even if hidden */
+	int crept;		/* the last fit ran out of steps with eta
+				   falling to 0 */
 };
 
 static int	solve2(const struct sys2 *, double *, double *, double *);
@@ -50,8 +52,9 @@ static void	gavin_jac(struct duct_ctx *, const double *, struct sys2 *,
 static int	duct_exact(struct duct_ctx *, struct duct_fit *);
 static int	duct_gavin(struct duct_ctx *, struct duct_fit *);
 static int	duct_drift(struct duct_ctx *, struct duct_fit *);
+static int	visc_seen(const struct duct_fit *, int);
 static void	duct_judge(const struct sys2 *, double, double, double,
-		    size_t, struct duct_fit *);
+		    size_t, int, struct duct_fit *);
 static int	power_point(double, double);
 static double	power_ssr(const double *, const double *, size_t, double,
 		    double);
@@ -76,10 +79,11 @@ const char *
 duct_status_name(int s)
 {
 	static const char *const names[] = {
-		"ok", "no-flow", "one-rate", "yield-hidden", "no-fit"
+		"ok", "no-flow", "one-rate", "yield-hidden", "no-fit",
+		"viscosity-hidden"
 	};
 
-	return s >= 0 && s <= DUCT_NO_FIT ? names[s] : "?";
+	return s >= 0 && s <= DUCT_VISC_HIDDEN ? names[s] : "?";
 }
 
 static double
@@ -359,9 +363,11 @@ static int
 exact_refine(struct duct_ctx *c, double *th, double *ssr)
 {
 	struct sys2 s;
-	double f, fn, dx[2], tn[2], t, te, pm;
+	double f, fn, dx[2], tn[2], t, te, pm, eta0;
 	int it, k, moved = 0;
 
+	c->crept = 0;
+	eta0 = th[0];
 	f = exact_ssr(c, th);
 	if (!isfinite(f))
 		return -1;
@@ -400,6 +406,7 @@ exact_refine(struct duct_ctx *c, double *th, double *ssr)
 		}
 		f = fn;
 	}
+	c->crept = it == 60 && th[0] < 1e-3 * eta0;
 	*ssr = f;
 	return moved || f == 0 ? 0 : -1;
 }
@@ -412,7 +419,7 @@ exact_refine(struct duct_ctx *c, double *th, double *ssr)
  */
 static void
 duct_judge(const struct sys2 *s, double ssr, double taueff, double pmax,
-    size_t n, struct duct_fit *fit)
+    size_t n, int crept, struct duct_fit *fit)
 {
 	double x[2], inv[3], sin2, s2, f, ve, vt;
 	const double *H = s->H;
@@ -441,7 +448,22 @@ duct_judge(const struct sys2 *s, double ssr, double taueff, double pmax,
 		fit->tau_y = fit->se_tau_y = NAN;
 		return;
 	}
-	fit->status = DUCT_OK;
+	fit->status = visc_seen(fit, crept);
+}
+
+/*
+ * DUCT_OK, or DUCT_VISC_HIDDEN (duct_fit() then blanks eta) where eta is
+ * within two standard errors of 0, or where the fit ran out of steps
+ * with eta falling towards 0 (crept): records of a nearly plastic window,
+ * whose least squares lie at eta = 0, approached without end (a
+ * standard error from there shrinks with eta; tau_y is within a fraction
+ * of its own).
+ */
+static int
+visc_seen(const struct duct_fit *fit, int crept)
+{
+	return !crept && (fit->eta > 2 * fit->se_eta || isnan(fit->se_eta)) ?
+	    DUCT_OK : DUCT_VISC_HIDDEN;
 }
 
 /* least squares of p' from the linear start: th and *ssr, or -1 */
@@ -549,7 +571,7 @@ duct_exact(struct duct_ctx *c, struct duct_fit *fit)
 	fit->tau_y = c->th1 = th[1];
 	fit->rms = sqrt(ssr / (double)fit->nused);
 	exact_jac(c, th, &s, &te, &pm);
-	duct_judge(&s, ssr, te, pm, fit->nused, fit);
+	duct_judge(&s, ssr, te, pm, fit->nused, c->crept, fit);
 	return fit->status;
 }
 
@@ -668,7 +690,7 @@ static int
 duct_drift(struct duct_ctx *c, struct duct_fit *fit)
 {
 	double th[3], tn[3], G[9], H[9], g[3], inv[9], dx[3], f, fn, t;
-	double s2, v[2], fr, pm, te;
+	double s2, v[2], fr, pm, te, eta0;
 	size_t i, a, b;
 	int it, k, r;
 
@@ -685,6 +707,7 @@ duct_drift(struct duct_ctx *c, struct duct_fit *fit)
 	/* from the constant fit, the estimate before yield-hidden */
 	if (isnan(fit->tau_y) && c->th1 >= 0)
 		th[1] = c->th1;
+	eta0 = th[0];
 	f = drift_ssr(c, th);
 	for (it = 0; it < 60 && isfinite(f) && f > 0; it++) {
 		drift_jac(c, th, G, g, H);
@@ -752,7 +775,9 @@ duct_drift(struct duct_ctx *c, struct duct_fit *fit)
 		fit->tau_y = fit->se_tau_y = NAN;
 		return DUCT_YIELD_HIDDEN;
 	}
-	return DUCT_OK;
+	/* the constant fit's creep towards eta = 0 too: this one starts
+	   from it */
+	return visc_seen(fit, c->crept || (it == 60 && th[0] < 1e-3 * eta0));
 }
 
 /*
@@ -871,7 +896,7 @@ duct_gavin(struct duct_ctx *c, struct duct_fit *fit)
 	fit->rms = sqrt(ss / (double)fit->nused);
 	gavin_jac(c, th, &s, &te, &pm);
 	/* standard errors from the residual the method minimises */
-	duct_judge(&s, res.f, te, pm, fit->nused, fit);
+	duct_judge(&s, res.f, te, pm, fit->nused, 0, fit);
 	return fit->status;
 }
 
@@ -921,6 +946,8 @@ duct_fit(const struct duct_rec *r, size_t m, int method,
 		if (fit->status != DUCT_ONE_RATE)
 			fit->rms = NAN;
 	}
+	if (fit->status == DUCT_VISC_HIDDEN)
+		fit->eta = fit->se_eta = NAN;
 	return fit->status;
 }
 

@@ -77,8 +77,10 @@ enum duct_status {
 	DUCT_YIELD_HIDDEN,	/* eta identified, tau_y not: it is within
 				   two standard errors of 0, or changes p'
 				   by less than 1e-9 of itself */
-	DUCT_NO_FIT		/* too few usable records, or the
+	DUCT_NO_FIT,		/* too few usable records, or the
 				   minimisation failed */
+	DUCT_VISC_HIDDEN	/* tau_y identified, eta not: it is within
+				   two standard errors of 0 */
 };
 
 struct duct_fit {
