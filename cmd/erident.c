@@ -1086,8 +1086,8 @@ run_hysteresis(int argc, char **argv)
 	if (hys_fit_run(&d, &F, err, sizeof err) != 0)
 		die("%s", err);
 	if (!F.converged)
-		warnx("the fit stopped after %d iterations without "
-		    "converging (--maxiter)", F.iter);
+		warnx("the fit did not converge in --maxiter %d iterations",
+		    F.maxiter);
 	fp = stdout;
 	if (hout != NULL && strcmp(hout, "-") != 0 &&
 	    (fp = fopen(hout, "w")) == NULL)
