@@ -634,7 +634,7 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	struct pctx pc;
 	struct hb_slit w = *s;
 	double p, U, q, c, k, a, Uc, ts, Q0, Qinf, sc, S, ty, f0, f1;
-	int e, d0;
+	int e, d0, noplug;
 
 	*tau_y = NAN;
 	w.tau_y = 0;
@@ -647,21 +647,20 @@ hb_solve_tau_y(const struct hb_slit *s, double Q, double dpdx,
 	Q0 = q_of(0, &pc);
 	if (pc.bad)
 		return SLIT_ENOCONV;
-	sc = TOL_MATCH * (fabs(S) + fabs(Q0 - S) + fabs(q));
 	k = pow(p / s->K, c);
 	Uc = p == 0 ? 0 : k * pow(s->h, c + 1) / (c + 1);
-	if (p == 0 || fabs(U) >= Uc) {
-		sc *= TOL_NOPLUG / TOL_MATCH;
-		if (q > Q0 + sc)
-			return SLIT_ELOW;
+	noplug = p == 0 || fabs(U) >= Uc;
+	sc = (noplug ? TOL_NOPLUG : TOL_MATCH) * (fabs(S) + fabs(Q0 - S) +
+	    fabs(q));
+	if (q > Q0 + sc)
+		return SLIT_ELOW;
+	if (noplug) {
 		if (q < Q0 - sc)
 			return slit_too_high(d0, dpdx);
 		*tau_y = 0;
 		hb_solve_Q(&w, dpdx, &Q0, st);
 		return SLIT_ENOTUNIQUE;
 	}
-	if (q > Q0 + sc)
-		return SLIT_ELOW;
 	/* the plug on a wall (wall_plug()): on the sliding wall for U > 0,
 	 * the fixed one for U < 0, the layer a spanning |U| */
 	a = pow((c + 1) * fabs(U) / k, 1 / (c + 1));

@@ -21,6 +21,9 @@ struct sys2 {
 };
 
 /* a duct window under fit */
+/* the most Gauss-Newton steps of a duct fit (exact, drift) */
+#define GN_STEPS	60
+
 struct duct_ctx {
 	const struct duct_rec *r;
 	size_t m;
@@ -371,7 +374,7 @@ exact_refine(struct duct_ctx *c, double *th, double *ssr)
 	f = exact_ssr(c, th);
 	if (!isfinite(f))
 		return -1;
-	for (it = 0; it < 60 && f > 0; it++) {
+	for (it = 0; it < GN_STEPS && f > 0; it++) {
 		exact_jac(c, th, &s, &te, &pm);
 		if (solve2(&s, dx, NULL, NULL) != 0) {
 			/* one column: eta alone */
@@ -406,7 +409,7 @@ exact_refine(struct duct_ctx *c, double *th, double *ssr)
 		}
 		f = fn;
 	}
-	c->crept = it == 60 && th[0] < 1e-3 * eta0;
+	c->crept = it == GN_STEPS && th[0] < 1e-3 * eta0;
 	*ssr = f;
 	return moved || f == 0 ? 0 : -1;
 }
@@ -709,7 +712,7 @@ duct_drift(struct duct_ctx *c, struct duct_fit *fit)
 		th[1] = c->th1;
 	eta0 = th[0];
 	f = drift_ssr(c, th);
-	for (it = 0; it < 60 && isfinite(f) && f > 0; it++) {
+	for (it = 0; it < GN_STEPS && isfinite(f) && f > 0; it++) {
 		drift_jac(c, th, G, g, H);
 		if (inv3(G, inv) != 0)
 			break;
@@ -777,7 +780,8 @@ duct_drift(struct duct_ctx *c, struct duct_fit *fit)
 	}
 	/* the constant fit's creep towards eta = 0 too: this one starts
 	   from it */
-	return visc_seen(fit, c->crept || (it == 60 && th[0] < 1e-3 * eta0));
+	return visc_seen(fit, c->crept || (it == GN_STEPS && th[0] < 1e-3 *
+	    eta0));
 }
 
 /*
