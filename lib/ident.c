@@ -20,10 +20,10 @@ struct sys2 {
 			   for the sandwich covariance */
 };
 
-/* a duct window under fit */
 /* the most Gauss-Newton steps of a duct fit (exact, drift) */
 #define GN_STEPS	60
 
+/* a duct window under fit */
 struct duct_ctx {
 	const struct duct_rec *r;
 	size_t m;
@@ -56,6 +56,7 @@ static int	duct_exact(struct duct_ctx *, struct duct_fit *);
 static int	duct_gavin(struct duct_ctx *, struct duct_fit *);
 static int	duct_drift(struct duct_ctx *, struct duct_fit *);
 static int	visc_seen(const struct duct_fit *, int);
+static int	crept_to_zero(int, double, double);
 static void	duct_judge(const struct sys2 *, double, double, double,
 		    size_t, int, struct duct_fit *);
 static int	power_point(double, double);
@@ -409,7 +410,7 @@ exact_refine(struct duct_ctx *c, double *th, double *ssr)
 		}
 		f = fn;
 	}
-	c->crept = it == GN_STEPS && th[0] < 1e-3 * eta0;
+	c->crept = crept_to_zero(it, th[0], eta0);
 	*ssr = f;
 	return moved || f == 0 ? 0 : -1;
 }
@@ -467,6 +468,14 @@ visc_seen(const struct duct_fit *fit, int crept)
 {
 	return !crept && (fit->eta > 2 * fit->se_eta || isnan(fit->se_eta)) ?
 	    DUCT_OK : DUCT_VISC_HIDDEN;
+}
+
+/* a fit that used all its it steps and left eta below 1e-3 of its start
+ * eta0 crept towards eta = 0 (visc_seen()) */
+static int
+crept_to_zero(int it, double eta, double eta0)
+{
+	return it == GN_STEPS && eta < 1e-3 * eta0;
 }
 
 /* least squares of p' from the linear start: th and *ssr, or -1 */
@@ -780,8 +789,7 @@ duct_drift(struct duct_ctx *c, struct duct_fit *fit)
 	}
 	/* the constant fit's creep towards eta = 0 too: this one starts
 	   from it */
-	return visc_seen(fit, c->crept || (it == GN_STEPS && th[0] < 1e-3 *
-	    eta0));
+	return visc_seen(fit, c->crept || crept_to_zero(it, th[0], eta0));
 }
 
 /*

@@ -80,7 +80,8 @@ enum duct_status {
 	DUCT_NO_FIT,		/* too few usable records, or the
 				   minimisation failed */
 	DUCT_VISC_HIDDEN	/* tau_y identified, eta not: it is within
-				   two standard errors of 0 */
+				   two standard errors of 0, or the fit ran
+				   out of steps with eta creeping to 0 */
 };
 
 struct duct_fit {
